@@ -1,0 +1,8 @@
+# One Google Benchmark program per bench/bench_*.cpp.
+find_package(benchmark REQUIRED)
+file(GLOB KINSPH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src IN LISTS KINSPH_BENCH_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE kinsph::kinsph kinsph_warnings benchmark::benchmark)
+endforeach()

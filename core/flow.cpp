@@ -1,0 +1,76 @@
+#include "core/flow.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace kinsph {
+
+Eigen::Matrix3d elongation_kappa(double Pe) {
+  Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
+  k(0, 0) = -Pe;
+  k(1, 1) = -Pe;
+  k(2, 2) = 2.0 * Pe;
+  return k;
+}
+
+Eigen::Matrix3d shear_kappa(double Pe) {
+  Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
+  k(1, 0) = Pe;
+  return k;
+}
+
+void check_traceless(const Eigen::Matrix3d& kappa, const char* parameter) {
+  if (!kappa.allFinite()) {
+    std::ostringstream os;
+    os << parameter << " has a non-finite entry: allowed finite real numbers";
+    throw InvalidArgument(parameter, os.str());
+  }
+  const double tr = kappa.trace();
+  if (std::abs(tr) > 1e-12 * (1.0 + kappa.norm())) {
+    std::ostringstream os;
+    os.precision(17);
+    os << parameter << " has trace " << tr << ": allowed a traceless velocity gradient (|tr| <= 1e-12*(1+|kappa|))";
+    throw InvalidArgument(parameter, os.str());
+  }
+}
+
+Flow::Flow(const Eigen::Matrix3d& kappa, std::string name) : constant_(kappa), name_(std::move(name)) {
+  check_traceless(kappa);
+}
+
+Flow::Flow(Schedule schedule, std::string name)
+    : constant_(Eigen::Matrix3d::Zero()), schedule_(std::move(schedule)), name_(std::move(name)) {}
+
+Flow Flow::rest() { return Flow(Eigen::Matrix3d(Eigen::Matrix3d::Zero()), "rest"); }
+Flow Flow::elongation(double Pe) { return Flow(elongation_kappa(Pe), "elongation"); }
+Flow Flow::shear(double Pe) { return Flow(shear_kappa(Pe), "shear"); }
+
+Flow Flow::start_up(const Eigen::Matrix3d& kappa, double t_on) {
+  check_traceless(kappa);
+  return Flow([kappa, t_on](double t) -> Eigen::Matrix3d { return t < t_on ? Eigen::Matrix3d::Zero() : kappa; },
+              "start-up");
+}
+
+Flow Flow::cessation(const Eigen::Matrix3d& kappa, double t_off) {
+  check_traceless(kappa);
+  return Flow([kappa, t_off](double t) -> Eigen::Matrix3d { return t < t_off ? kappa : Eigen::Matrix3d::Zero(); },
+              "cessation");
+}
+
+Flow Flow::step_rate(const Eigen::Matrix3d& kappa1, const Eigen::Matrix3d& kappa2, double t_step) {
+  check_traceless(kappa1, "kappa1");
+  check_traceless(kappa2, "kappa2");
+  return Flow([kappa1, kappa2, t_step](double t) -> Eigen::Matrix3d { return t < t_step ? kappa1 : kappa2; },
+              "step-rate");
+}
+
+Eigen::Matrix3d Flow::kappa(double t) const {
+  if (!schedule_) return constant_;
+  Eigen::Matrix3d k = schedule_(t);
+  check_traceless(k, "kappa(t)");
+  return k;
+}
+
+}  // namespace kinsph
