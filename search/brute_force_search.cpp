@@ -1,0 +1,19 @@
+#include "search/brute_force_search.hpp"
+
+#include "core/errors.hpp"
+#include "search/collect_neighbours.hpp"
+#include "search/width_classes.hpp"
+
+namespace kinsph {
+
+void BruteForceSearch::build(ParticleStore& store) {
+  search_detail::validate_for_search(store);
+  n_ = store.size();
+}
+
+NeighbourList BruteForceSearch::neighbour_list(const ParticleStore& store) const {
+  if (store.size() != n_) throw_invalid("store.size()", store.size(), "the size the search was built for");
+  return search_detail::collect_neighbours(*this, store);
+}
+
+}  // namespace kinsph

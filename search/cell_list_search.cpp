@@ -1,0 +1,105 @@
+#include "search/cell_list_search.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/errors.hpp"
+#include "search/collect_neighbours.hpp"
+#include "search/second_moment_frame.hpp"
+
+namespace kinsph {
+
+namespace {
+
+constexpr int cell_coord(double v, double lo, double inv_edge, int n) noexcept {
+  const double t = (v - lo) * inv_edge;
+  if (!(t > 0.0)) return 0;
+  return t >= n ? n - 1 : static_cast<int>(t);
+}
+
+}  // namespace
+
+void CellListSearch::build(ParticleStore& store) {
+  search_detail::validate_for_search(store);
+  const std::size_t n = store.size();
+  const search_detail::WidthClasses wc = search_detail::classify_widths(store);
+  const Eigen::Matrix3d frame = search_detail::frame_with_third_axis(search_detail::particle_director(store));
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) frame_[static_cast<std::size_t>(3 * r + c)] = frame(r, c);
+
+  // Folded frame coordinates: the representative of {u_j, −u_j} with a non-negative third one.
+  std::vector<std::array<double, 3>> p(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const Eigen::Vector3d q = frame * Eigen::Vector3d(store.x[j], store.y[j], store.z[j]);
+    const double s = q[2] < 0.0 ? -1.0 : 1.0;
+    p[j] = {s * q[0], s * q[1], s * q[2]};
+  }
+
+  classes_ = wc.count;
+  std::array<std::size_t, search_detail::max_width_classes> members{};
+  std::array<std::array<double, 3>, search_detail::max_width_classes> lo, hi;
+  for (auto& a : lo) a.fill(std::numeric_limits<double>::infinity());
+  for (auto& a : hi) a.fill(-std::numeric_limits<double>::infinity());
+  for (std::size_t j = 0; j < n; ++j) {
+    const int k = wc.class_of[j];
+    ++members[static_cast<std::size_t>(k)];
+    for (int d = 0; d < 3; ++d) {
+      lo[k][d] = std::min(lo[k][d], p[j][d]);
+      hi[k][d] = std::max(hi[k][d], p[j][d]);
+    }
+  }
+
+  std::size_t total_cells = 0;
+  for (int k = 0; k < classes_; ++k) {
+    Grid& g = grid_[k];
+    g = Grid{};
+    g.first_cell = total_cells;
+    if (members[k] == 0) continue;
+    g.reach = wc.reach[k];
+    g.lo = lo[k];
+    // Edge ≥ reach (with a margin for the division's rounding) bounds a window to 3 cells per axis.
+    double edge = g.reach * (1.0 + 1e-9);
+    const double cap = 8.0 * static_cast<double>(members[k]) + 64.0;
+    for (;;) {
+      double cells = 1.0;
+      for (int d = 0; d < 3; ++d) cells *= std::max(1.0, std::ceil((hi[k][d] - lo[k][d]) / edge));
+      if (cells <= cap) break;
+      edge *= std::max(1.01, std::cbrt(cells / cap));
+    }
+    g.inv_edge = 1.0 / edge;
+    for (int d = 0; d < 3; ++d) g.n[d] = static_cast<int>(std::max(1.0, std::ceil((hi[k][d] - lo[k][d]) * g.inv_edge)));
+    g.cells = static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1]) * static_cast<std::size_t>(g.n[2]);
+    total_cells += g.cells;
+  }
+  for (int k = classes_; k < search_detail::max_width_classes; ++k) grid_[k] = Grid{};
+
+  // Counting sort by (class, cell): count → exclusive scan → stable permute (deterministic).
+  std::vector<std::size_t> key(n);
+  cell_start_.assign(total_cells + 1, 0);
+  for (std::size_t j = 0; j < n; ++j) {
+    const Grid& g = grid_[wc.class_of[j]];
+    const int c0 = cell_coord(p[j][0], g.lo[0], g.inv_edge, g.n[0]);
+    const int c1 = cell_coord(p[j][1], g.lo[1], g.inv_edge, g.n[1]);
+    const int c2 = cell_coord(p[j][2], g.lo[2], g.inv_edge, g.n[2]);
+    key[j] = g.first_cell +
+             (static_cast<std::size_t>(c2) * static_cast<std::size_t>(g.n[1]) + static_cast<std::size_t>(c1)) *
+                 static_cast<std::size_t>(g.n[0]) +
+             static_cast<std::size_t>(c0);
+    ++cell_start_[key[j] + 1];
+  }
+  for (std::size_t c = 0; c < total_cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  std::vector<std::uint32_t> order(n);
+  {
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t j = 0; j < n; ++j) order[fill[key[j]]++] = static_cast<std::uint32_t>(j);
+  }
+  store.reorder(order);
+  n_ = n;
+}
+
+NeighbourList CellListSearch::neighbour_list(const ParticleStore& store) const {
+  if (store.size() != n_) throw_invalid("store.size()", store.size(), "the size the search was built for");
+  return search_detail::collect_neighbours(*this, store);
+}
+
+}  // namespace kinsph

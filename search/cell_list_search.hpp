@@ -1,0 +1,133 @@
+#pragma once
+// Cell-list search.
+//
+// Binning, and why:
+//  * Fold: a query must find j near u or near −u, so it is enough to bin one representative of
+//    {u_j, −u_j} and query both u and −u. Each particle is binned at ±u_j, whichever lies in the
+//    hemisphere of the particle director; a bipolar (nematic) cluster becomes one cluster.
+//  * Frame: coordinates are taken in a frame whose third axis is that director, so a cluster at
+//    any orientation sits in a small axis-aligned box.
+//  * Width classes (powers of two of the chord reach, search/width_classes.hpp): one grid per
+//    class with cell edge ≥ that class's largest chord reach, so a query visits at most 3×3×3
+//    cells per class and side, and a few h = π/4 particles do not coarsen the grid of the rest.
+//  * Each grid covers only the bounding box of its class's folded positions, with at most
+//    8·N_class + 64 cells (the edge grows if needed): memory stays O(N) even for sharp
+//    clusters, where a grid over the whole [−1,1]³ would need (2/edge)³ mostly empty cells.
+//  * The store is sorted by (class, cell) with cells in row-major order (axis 0 fastest), built
+//    by count → exclusive scan → stable permute. A row of up to three cells along axis 0 is then
+//    one contiguous slot range, so a query emits at most 9 ranges per side and class; the real
+//    and ghost sides' ranges are merged so no slot is visited twice.
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/particle_store.hpp"
+#include "search/neighbour_list.hpp"
+#include "search/width_classes.hpp"
+
+namespace kinsph {
+
+class CellListSearch {
+ public:
+  /// Bin the store and sort it by (width class, cell): REORDERS the store.
+  void build(ParticleStore& store);
+
+  /// Calls f(begin, end) for disjoint, increasing slot ranges that contain every real and
+  /// ghost neighbour of the unit vector u. Allocation- and lock-free; safe to call concurrently.
+  template <class F>
+  void for_each_candidate_range(double ux, double uy, double uz, F&& f) const {
+    const double q0 = frame_[0] * ux + frame_[1] * uy + frame_[2] * uz;
+    const double q1 = frame_[3] * ux + frame_[4] * uy + frame_[5] * uz;
+    const double q2 = frame_[6] * ux + frame_[7] * uy + frame_[8] * uz;
+    Range real[max_rows], ghost[max_rows];
+    for (int k = 0; k < classes_; ++k) {
+      const Grid& g = grid_[k];
+      if (g.cells == 0) continue;
+      const int nr = rows_near(g, q0, q1, q2, real);
+      const int ng = rows_near(g, -q0, -q1, -q2, ghost);
+      emit_merged(real, nr, ghost, ng, f);
+    }
+  }
+
+  /// All real and ghost pairs of every particle of the (built, same-order) store.
+  NeighbourList neighbour_list(const ParticleStore& store) const;
+
+  int width_class_count() const noexcept { return classes_; }
+  /// Cells over all class grids (memory: 4 bytes each).
+  std::size_t cell_count() const noexcept { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
+  std::size_t size() const noexcept { return n_; }
+
+ private:
+  static constexpr int max_rows = 9;  // 3 × 3 rows along axis 0 per side (cell edge ≥ reach)
+
+  struct Range {
+    std::size_t begin, end;
+  };
+  struct Grid {
+    std::array<double, 3> lo{};
+    std::array<int, 3> n{};
+    double inv_edge = 0.0;
+    double reach = 0.0;
+    std::size_t first_cell = 0;
+    std::size_t cells = 0;
+  };
+
+  // Cells c0..c1 along one axis that meet [q − r, q + r]; false if the window misses the grid.
+  static bool axis_window(double q, double r, double lo, double inv_edge, int n, int& c0, int& c1) noexcept {
+    const double t0 = (q - r - lo) * inv_edge;
+    const double t1 = (q + r - lo) * inv_edge;
+    if (!(t1 >= 0.0) || !(t0 <= n)) return false;  // also rejects NaN
+    c0 = t0 <= 0.0 ? 0 : std::min(static_cast<int>(t0), n - 1);
+    c1 = t1 >= n ? n - 1 : static_cast<int>(t1);
+    return true;
+  }
+
+  int rows_near(const Grid& g, double q0, double q1, double q2, Range* out) const noexcept {
+    int a0, b0, a1, b1, a2, b2;
+    if (!axis_window(q2, g.reach, g.lo[2], g.inv_edge, g.n[2], a2, b2)) return 0;
+    if (!axis_window(q1, g.reach, g.lo[1], g.inv_edge, g.n[1], a1, b1)) return 0;
+    if (!axis_window(q0, g.reach, g.lo[0], g.inv_edge, g.n[0], a0, b0)) return 0;
+    const std::uint32_t* start = cell_start_.data();
+    int m = 0;
+    for (int c2 = a2; c2 <= b2; ++c2)
+      for (int c1 = a1; c1 <= b1; ++c1) {
+        const std::size_t row =
+            g.first_cell + (static_cast<std::size_t>(c2) * static_cast<std::size_t>(g.n[1]) + static_cast<std::size_t>(c1)) *
+                               static_cast<std::size_t>(g.n[0]);
+        const std::size_t begin = start[row + static_cast<std::size_t>(a0)];
+        const std::size_t end = start[row + static_cast<std::size_t>(b0) + 1];
+        if (begin < end) out[m++] = {begin, end};
+      }
+    return m;
+  }
+
+  // Merge two increasing lists of disjoint ranges, coalescing overlaps, and emit in order.
+  template <class F>
+  static void emit_merged(const Range* a, int na, const Range* b, int nb, F& f) {
+    int i = 0, j = 0;
+    bool open = false;
+    std::size_t cb = 0, ce = 0;
+    while (i < na || j < nb) {
+      const Range r = (j >= nb || (i < na && a[i].begin <= b[j].begin)) ? a[i++] : b[j++];
+      if (open && r.begin <= ce) {
+        ce = std::max(ce, r.end);
+      } else {
+        if (open) f(cb, ce);
+        cb = r.begin;
+        ce = r.end;
+        open = true;
+      }
+    }
+    if (open) f(cb, ce);
+  }
+
+  std::array<double, 9> frame_{1, 0, 0, 0, 1, 0, 0, 0, 1};  // rows e1, e2, e3 (e3 = director)
+  int classes_ = 0;
+  std::array<Grid, search_detail::max_width_classes> grid_{};
+  std::vector<std::uint32_t> cell_start_;  // first slot of each cell, all grids; size cells + 1
+  std::size_t n_ = 0;
+};
+
+}  // namespace kinsph

@@ -1,0 +1,34 @@
+#pragma once
+// Public header of the search module: neighbour searches on the unit sphere (paper §5.7).
+//
+// Every search offers the same three members (no virtual calls: kernels are templates on it):
+//   void build(ParticleStore&);                          // may reorder the store
+//   template <class F> void for_each_candidate_range(double ux, double uy, double uz, F&& f) const;
+//   NeighbourList neighbour_list(const ParticleStore&) const;
+// The visitor's ranges are disjoint, in increasing slot order, and contain every real and ghost
+// neighbour of the query; the caller applies in_support (search/pair_predicate.hpp).
+// neighbour_list returns exactly the pairs brute force finds, each row in increasing slot order.
+#include <variant>
+
+#include "search/brute_force_search.hpp"
+#include "search/cell_list_search.hpp"
+#include "search/neighbour_list.hpp"
+#include "search/pair_predicate.hpp"
+#include "search/projection_sort_search.hpp"
+#include "search/search_kind.hpp"
+
+namespace kinsph {
+
+/// One of the searches, chosen at run time; std::visit it once outside the hot loop.
+using AnySearch = std::variant<BruteForceSearch, ProjectionSortSearch, CellListSearch>;
+
+inline AnySearch make_search(SearchKind kind) {
+  switch (kind) {
+    case SearchKind::brute: return BruteForceSearch{};
+    case SearchKind::projection: return ProjectionSortSearch{};
+    case SearchKind::cells: return CellListSearch{};
+  }
+  return BruteForceSearch{};
+}
+
+}  // namespace kinsph

@@ -1,0 +1,13 @@
+#pragma once
+// Run-time name of a neighbour search, as the driver and the command line spell it.
+#include <string_view>
+
+namespace kinsph {
+
+enum class SearchKind { brute, projection, cells };
+
+/// "brute" | "projection" | "cells"; anything else raises InvalidArgument("search").
+SearchKind parse_search_kind(std::string_view name);
+const char* to_string(SearchKind kind);
+
+}  // namespace kinsph

@@ -1,0 +1,39 @@
+#include "search/width_classes.hpp"
+
+#include <algorithm>
+
+#include "core/errors.hpp"
+
+namespace kinsph::search_detail {
+
+void validate_for_search(const ParticleStore& store) {
+  for (std::size_t j = 0; j < store.size(); ++j) {
+    if (!(std::isfinite(store.x[j]) && std::isfinite(store.y[j]) && std::isfinite(store.z[j])))
+      throw_invalid("position", j, "finite coordinates for every particle");
+    const double c = store.cos_support[j];
+    if (!(c >= 0.0 && c <= 1.0)) throw_invalid("cos_support", c, "[0, 1], i.e. 0 < h <= pi/4");
+  }
+}
+
+WidthClasses classify_widths(const ParticleStore& store) {
+  WidthClasses wc;
+  const std::size_t n = store.size();
+  wc.class_of.resize(n);
+  if (n == 0) return wc;
+  double widest = 0.0;
+  for (std::size_t j = 0; j < n; ++j) widest = std::max(widest, padded_chord_reach(store.cos_support[j]));
+  for (std::size_t j = 0; j < n; ++j) {
+    const double r = padded_chord_reach(store.cos_support[j]);
+    // frexp gives widest/r = m·2^e with m in [0.5, 1): floor(log2(widest/r)) = e − 1, exactly
+    // and identically on every machine (no log2 rounding at class boundaries).
+    int e = 0;
+    std::frexp(widest / r, &e);
+    const int k = std::clamp(e - 1, 0, max_width_classes - 1);
+    wc.class_of[j] = static_cast<std::uint8_t>(k);
+    wc.reach[k] = std::max(wc.reach[k], r);
+    wc.count = std::max(wc.count, k + 1);
+  }
+  return wc;
+}
+
+}  // namespace kinsph::search_detail
