@@ -21,3 +21,8 @@ add_test(NAME consumer_find_package
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)
+
+# The CLI tests run the kinsph binary itself.
+if(TARGET kinsph_cli AND TARGET test_cli)
+  add_dependencies(test_cli kinsph_cli)
+endif()
