@@ -1,0 +1,35 @@
+#pragma once
+// LU with partial pivoting of a banded matrix (kl sub-, ku super-diagonals), in place, no
+// allocation after reserve(). Row pivoting widens the upper band to kl + ku, as in LAPACK's
+// gbtrf; each row stores columns [i − kl, i + kl + ku] contiguously, so the elimination's inner
+// loop runs over contiguous memory.
+#include <vector>
+
+namespace kinsph::spectral {
+
+class BandedLU {
+ public:
+  BandedLU() = default;
+  BandedLU(int n, int kl, int ku);
+
+  int size() const noexcept { return n_; }
+  int lower() const noexcept { return kl_; }
+  int upper() const noexcept { return ku_; }
+
+  void set_zero();
+  /// Entry (i, j) of the matrix before factorisation; requires −kl ≤ j − i ≤ ku.
+  double& operator()(int i, int j) { return band_[static_cast<std::size_t>(i) * width_ + (j - i + kl_)]; }
+  /// Factorises in place; returns false if a pivot is exactly zero (the matrix is singular).
+  bool factorize();
+  /// Solves A x = b for the factorised A, overwriting b with x.
+  void solve_in_place(double* b) const;
+
+ private:
+  double at(int i, int j) const { return band_[static_cast<std::size_t>(i) * width_ + (j - i + kl_)]; }
+  int n_ = 0, kl_ = 0, ku_ = 0;
+  std::size_t width_ = 0;
+  std::vector<double> band_;
+  std::vector<int> pivot_;
+};
+
+}  // namespace kinsph::spectral

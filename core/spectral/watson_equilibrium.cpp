@@ -1,0 +1,87 @@
+#include "core/spectral/watson_equilibrium.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/spectral/gauss_legendre.hpp"
+#include "core/spectral/real_harmonics.hpp"
+
+namespace kinsph::spectral {
+namespace {
+
+const GaussLegendreRule& axis_rule() {
+  static const GaussLegendreRule rule = gauss_legendre(400);
+  return rule;
+}
+
+/// ⟨P₂(x)⟩ under exp(k x²) on [−1, 1]; the factor exp(−k) keeps large k finite.
+double watson_p2_local(double k) {
+  const GaussLegendreRule& rule = axis_rule();
+  double z = 0.0, p2 = 0.0;
+  for (std::size_t q = 0; q < rule.x.size(); ++q) {
+    const double x = rule.x[q];
+    const double w = rule.w[q] * std::exp(k * (x * x - 1.0));
+    z += w;
+    p2 += w * 0.5 * (3.0 * x * x - 1.0);
+  }
+  return p2 / z;
+}
+
+}  // namespace
+
+double rest_nematic_watson_kappa(double U) {
+  if (!std::isfinite(U)) throw_invalid("U", U, "a finite number");
+  auto excess = [U](double s) { return watson_p2_local(1.5 * U * s) - s; };
+  // The stable nematic is the largest root of s = ⟨P₂⟩(3Us/2); excess < 0 just below s = 1.
+  double hi = 1.0 - 1e-12, lo = -1.0;
+  for (double s = 0.99; s > 0.005; s -= 0.01) {
+    if (excess(s) > 0.0) {
+      lo = s;
+      break;
+    }
+    hi = s;
+  }
+  if (lo < 0.0) throw_invalid("U", U, "U above the rest-nematic threshold (about 4.4856) for a nematic initial state");
+  for (int it = 0; it < 200 && hi - lo > 1e-16; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (excess(mid) > 0.0 ? lo : hi) = mid;
+  }
+  return 1.5 * U * 0.5 * (lo + hi);
+}
+
+Eigen::VectorXd watson_coefficients(int L, double k, const Eigen::Vector3d& n) {
+  if (!std::isfinite(k)) throw_invalid("k", k, "a finite number");
+  if (!(n.norm() > 0.0) || !n.allFinite()) throw_invalid("n", n.norm(), "a finite nonzero direction");
+  const GaussLegendreRule& rule = axis_rule();
+  std::vector<double> fhat(static_cast<std::size_t>(L + 1), 0.0);
+  double z = 0.0;
+  for (std::size_t q = 0; q < rule.x.size(); ++q) {
+    const double x = rule.x[q];
+    const double w = rule.w[q] * std::exp(k * (x * x - 1.0));
+    z += w;
+    double p0 = 1.0, p1 = x;
+    fhat[0] += w;
+    for (int l = 2; l <= L; ++l) {
+      const double p2 = ((2.0 * l - 1.0) * x * p1 - (l - 1.0) * p0) / l;
+      p0 = p1;
+      p1 = p2;
+      if (l % 2 == 0) fhat[static_cast<std::size_t>(l)] += w * p2;
+    }
+  }
+  // Addition theorem: ψ(u) = Σ_l (2l+1)/(4π) f̂_l P_l(u·n) with f̂_l = 2π ∫ ψ P_l dx = (∫ f P_l)/(∫ f),
+  // and P_l(u·n) = 4π/(2l+1) Σ_m Y_lm(u) Y_lm(n), so c_lm = f̂_l Y_lm(n).
+  std::vector<double> scratch;
+  Eigen::VectorXd y(basis_size(L));
+  evaluate_basis(L, n.normalized(), scratch, y.data());
+  Eigen::VectorXd c(basis_size(L));
+  for (int l = 0; l <= L; l += 2) {
+    const double f = fhat[static_cast<std::size_t>(l)] / z;
+    for (int m = -l; m <= l; ++m) c[basis_index(l, m)] = f * y[basis_index(l, m)];
+  }
+  c[0] = 1.0 / std::sqrt(4.0 * std::numbers::pi);  // = f̂_0 Y_00 with f̂_0 = 1, without rounding
+  return c;
+}
+
+}  // namespace kinsph::spectral
