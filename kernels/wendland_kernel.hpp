@@ -1,0 +1,27 @@
+#pragma once
+// Wendland's C2 kernel (compact, positive definite in 2-D) written in the CHORD variable, not θ/h:
+//   q = |u − v| / sin h = 2 sin(θ/2) / sin h = sqrt(2 − 2 u·v) / sin h   ∈ [0, 2]  for θ ∈ [0, 2h],
+//   K(q) = (1 − q/2)⁴ (1 + 2q),   K'(q) = dK/dq = −5 q (1 − q/2)³.
+// Why the chord: q² = (2 − 2u·v)/sin²h needs no transcendental per pair, the support is still
+// exactly the geodesic cap θ < 2h (chord 2 sin(θ/2) ≤ 2 sin h ⟺ θ ≤ 2h for 2h ≤ π), and on the
+// sphere dA = chord d(chord) dφ, so every integral of this kernel is a polynomial in sin²h.
+// For a gradient by θ use the chain rule dq/dθ = cos(θ/2) / sin h = sqrt((1 + u·v)/2) / sin h.
+// Branch-free (select only) so that loops over q vectorise.
+
+namespace kinsph {
+
+struct WendlandKernel {
+  static constexpr double support = 2.0;
+
+  static constexpr double value(double q) noexcept {
+    const double t = 1.0 - 0.5 * q;
+    const double t2 = t * t;
+    return q < support ? t2 * t2 * (1.0 + 2.0 * q) : 0.0;
+  }
+  static constexpr double derivative(double q) noexcept {
+    const double t = 1.0 - 0.5 * q;
+    return q < support ? -5.0 * q * t * t * t : 0.0;
+  }
+};
+
+}  // namespace kinsph
