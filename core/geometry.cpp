@@ -1,0 +1,72 @@
+#include "core/geometry.hpp"
+
+#include <cmath>
+
+#include "core/errors.hpp"
+
+namespace kinsph {
+
+double geodesic_distance(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  return std::atan2(u.cross(v).norm(), u.dot(v));
+}
+
+Eigen::Vector3d tangent_projection(const Eigen::Vector3d& u, const Eigen::Vector3d& w) {
+  return w - u.dot(w) * u;
+}
+
+Eigen::Vector3d geodesic_gradient(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  const Eigen::Vector3d towards = u.cross(v).cross(u);  // |u|² v − (u·v) u
+  const double norm = towards.norm();
+  if (norm == 0.0) return Eigen::Vector3d::Zero();
+  return -towards / norm;
+}
+
+Eigen::Vector3d step_normalised(const Eigen::Vector3d& u, const Eigen::Vector3d& tangent_step) {
+  return (u + tangent_step).normalized();
+}
+
+Eigen::Vector3d step_exponential(const Eigen::Vector3d& u, const Eigen::Vector3d& tangent_step) {
+  const Eigen::Vector3d s = tangent_projection(u, tangent_step);
+  const double angle = s.norm();
+  if (angle == 0.0) return u;
+  return (std::cos(angle) * u + (std::sin(angle) / angle) * s).normalized();
+}
+
+Eigen::Matrix3d rotation_from_z(const Eigen::Vector3d& axis) {
+  const double norm = axis.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm)) throw_invalid("axis", norm, "a finite non-zero vector (its length is shown)");
+  const Eigen::Vector3d n = axis / norm;
+  // Duff et al. (2017), "Building an orthonormal basis, revisited": branch only on the sign of n_z.
+  const double sign = std::copysign(1.0, n.z());
+  const double a = -1.0 / (sign + n.z());
+  const double b = n.x() * n.y() * a;
+  Eigen::Matrix3d r;
+  r.col(0) = Eigen::Vector3d(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
+  r.col(1) = Eigen::Vector3d(b, sign + n.y() * n.y() * a, -n.y());
+  r.col(2) = n;
+  if (r.determinant() < 0.0) r.col(0) = -r.col(0);
+  return r;
+}
+
+namespace {
+void rotate_arrays(const Eigen::Matrix3d& r, AlignedVector<double>& x, AlignedVector<double>& y,
+                   AlignedVector<double>& z) {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Eigen::Vector3d v = r * Eigen::Vector3d(x[i], y[i], z[i]);
+    x[i] = v.x();
+    y[i] = v.y();
+    z[i] = v.z();
+  }
+}
+}  // namespace
+
+void rotate(ParticleStore& store, const Eigen::Matrix3d& rotation) {
+  const double defect = (rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (!(defect <= 1e-12)) throw_invalid("rotation", defect, "an orthogonal matrix (max |RᵀR − I| ≤ 1e-12 is shown)");
+  rotate_arrays(rotation, store.x, store.y, store.z);
+  rotate_arrays(rotation, store.x0, store.y0, store.z0);
+  rotate_arrays(rotation, store.gx, store.gy, store.gz);
+  rotate_arrays(rotation, store.vx, store.vy, store.vz);
+}
+
+}  // namespace kinsph

@@ -1,0 +1,40 @@
+#pragma once
+// Geometry on the unit sphere S²: geodesic distance, tangent projection, the surface gradient of
+// the distance, steps that stay on the sphere, and rotations of a whole particle set.
+#include <Eigen/Dense>
+
+#include "core/particle_store.hpp"
+
+namespace kinsph {
+
+/// θ = atan2(|u×v|, u·v) ∈ [0, π]: accurate to ~1 ulp of π absolute also at θ ≈ 0 and θ ≈ π,
+/// where acos(u·v) loses half the digits. Inputs need not be normalised (the ratio is used).
+double geodesic_distance(const Eigen::Vector3d& u, const Eigen::Vector3d& v);
+
+/// (I − uu) w for unit u: the part of w tangent to the sphere at u.
+Eigen::Vector3d tangent_projection(const Eigen::Vector3d& u, const Eigen::Vector3d& w);
+
+/// ∇_sθ(u; v) = −(v − (u·v)u)/sinθ: the unit tangent at u pointing away from v. Exactly 0 when
+/// u ∥ v (θ = 0 or π), where the direction is undefined. Computed as −((u×v)×u)/|(u×v)×u| so that
+/// it is a unit vector to rounding even for nearly parallel pairs.
+Eigen::Vector3d geodesic_gradient(const Eigen::Vector3d& u, const Eigen::Vector3d& v);
+
+/// Retraction by projection: (u + s)/|u + s|. Lands on the geodesic through u along s at angle
+/// atan|s| (exact), so it agrees with the exponential map to O(|s|³): second order.
+Eigen::Vector3d step_normalised(const Eigen::Vector3d& u, const Eigen::Vector3d& tangent_step);
+
+/// Exponential map: cos|s| u + sin|s| s/|s| (the geodesic of length |s|; exact). The normal part
+/// of the step, if any, is removed first, and the result is renormalised against rounding drift.
+Eigen::Vector3d step_exponential(const Eigen::Vector3d& u, const Eigen::Vector3d& tangent_step);
+
+/// A proper rotation R with R e_z = axis/|axis| (columns e1, e2, n: a right-handed orthonormal
+/// frame about the axis, continuous except at axis ∥ −e_z). Throws InvalidArgument("axis") for a
+/// zero or non-finite axis.
+Eigen::Matrix3d rotation_from_z(const Eigen::Vector3d& axis);
+
+/// Apply an orthogonal matrix to every vector of the store: positions (x, y, z), saved positions
+/// (x0, y0, z0), density gradients (gx, gy, gz) and rates (vx, vy, vz); scalars (h, ψ) are
+/// invariant. Throws InvalidArgument("rotation") unless ‖RᵀR − I‖_max ≤ 1e-12.
+void rotate(ParticleStore& store, const Eigen::Matrix3d& rotation);
+
+}  // namespace kinsph

@@ -1,0 +1,39 @@
+#pragma once
+// Initial particle sets on S². Each fill_* resizes the store to N and writes the positions
+// (x, y, z); widths, densities and the other arrays are left as resize() leaves them.
+// Random sets are bit-reproducible: std::mt19937_64 seeded with `seed`, its raw 64-bit outputs
+// turned into doubles by our own transform (top 53 bits × 2⁻⁵³), never a std:: distribution
+// (those are implementation-defined). Every point is unit length to a few ulp.
+#include <Eigen/Dense>
+#include <cstddef>
+#include <cstdint>
+
+#include "core/particle_store.hpp"
+
+namespace kinsph {
+
+/// Uniform (isotropic) random points: cosθ uniform in [−1, 1), azimuth uniform (Archimedes).
+void fill_uniform_random(ParticleStore& store, std::size_t N, std::uint64_t seed);
+
+/// The golden-spiral (Fibonacci) set: cosθ_i = 1 − (2i + 1)/N, φ_i = 2π·frac(i·(√5 − 1)/2) taken
+/// from a 64-bit fixed-point product, so every N gives the same, exactly reproducible points.
+void fill_fibonacci(ParticleStore& store, std::size_t N);
+
+/// Samples of the Watson density ∝ exp(κ (u·a)²), a = axis/|axis|, for any real κ: |cosθ| by the
+/// exact inverse CDF (watson_abs_cos_quantile_pair), its sign and the azimuth uniform.
+/// Per point three raw draws: quantile probability, sign (lowest bit of the first), azimuth.
+/// InvalidArgument("kappa") if non-finite, ("axis") if zero or non-finite.
+void fill_watson(ParticleStore& store, std::size_t N, double kappa, const Eigen::Vector3d& axis, std::uint64_t seed);
+
+/// Samples of the exact rest-nematic equilibrium at nematic strength U: Watson with
+/// κ = (3/2) U s, s the largest self-consistent ⟨P₂⟩ (elongation_steady_state(U, 0)); below the
+/// nematic spinodal (U ≲ 4.4856) that is s = 0, the isotropic state. InvalidArgument("U") if non-finite.
+void fill_rest_nematic(ParticleStore& store, std::size_t N, double U, const Eigen::Vector3d& axis, std::uint64_t seed);
+
+/// The uniform double in [0, 1) made from one raw 64-bit draw (exposed so that tests and other
+/// samplers use the same, documented transform).
+constexpr double unit_interval_from_bits(std::uint64_t bits) noexcept {
+  return static_cast<double>(bits >> 11) * 0x1.0p-53;
+}
+
+}  // namespace kinsph
