@@ -1,0 +1,157 @@
+#pragma once
+// SPH density and surface gradient (paper Eqs. 8–9 with ghosts, method.md):
+//   ψ(u)   = 1/(2N) Σ_j [W(θ(u, u_j); h_j) + W(θ(u, −u_j); h_j)],   W = K(θ/h)/A(h),
+//   ∇_sψ(u) = 1/(2N) Σ_j ∂W/∂θ ∇_sθ,   ∇_sθ(u; v) = −(v − (u·v)u)/sin θ,
+// self term included in ψ, its (undefined) gradient taken as 0. Scatter form: pair (u, j)
+// counts while θ < 2h_j, tested as |u·u_j| > cos(2h_j) (the nearer of j and its ghost).
+//
+// Work split: a search (BruteForceSearch, CellListSearch, ...) names candidate slot ranges per
+// query; the vectorised range sums of kernels/pair_sums.hpp add them up; OpenMP runs over the
+// queries. Each query's sum is taken by one thread in the search's fixed range order, so ψ and
+// ∇ψ are bitwise the same for any thread count.
+//
+// Accuracy per pair: θ to a few ulp (fast_asin), so ψ and ∇ψ carry relative rounding errors
+// of order (number of pairs)·ε — the estimate's own statistical error dominates by far.
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "core/aligned_vector.hpp"
+#include "core/errors.hpp"
+#include "core/particle_store.hpp"
+#include "kernels/kernel_kind.hpp"
+#include "kernels/pair_sums.hpp"
+
+namespace kinsph {
+
+class DensityEstimator {
+ public:
+  explicit DensityEstimator(KernelKind kind);
+  KernelKind kind() const noexcept { return kind_; }
+
+  /// Per-particle constants from the store's current widths (1/h_j, 1/(2N A(h_j)), ...). Call
+  /// after the widths change and after anything reorders the store (a search's build): the
+  /// sums check that the store still matches and throw InvalidArgument("store") otherwise.
+  void prepare(const ParticleStore& store);
+
+  /// Fills store.psi (ψ at every particle).
+  template <class Search>
+  void density(const Search& search, ParticleStore& store) const {
+    run_at_particles<false>(search, store);
+  }
+  /// Fills store.psi and store.gx, gy, gz (∇_sψ, tangent at u_i) in one fused pass.
+  template <class Search>
+  void density_and_gradient(const Search& search, ParticleStore& store) const {
+    run_at_particles<true>(search, store);
+  }
+  /// ψ at arbitrary unit vectors (a grid, a ψ(θ) profile); out.size() == points.size().
+  template <class Search>
+  void density_at(const Search& search, const ParticleStore& store, std::span<const Eigen::Vector3d> points,
+                  std::span<double> out) const;
+  /// ψ and ∇_sψ at arbitrary unit vectors (gradient rows of `gradient`).
+  template <class Search>
+  void density_and_gradient_at(const Search& search, const ParticleStore& store,
+                               std::span<const Eigen::Vector3d> points, std::span<double> out,
+                               std::span<Eigen::Vector3d> gradient) const;
+
+  /// Pairs inside the support in the last call (self pairs included), for benchmarks.
+  std::uint64_t pair_evaluations() const noexcept { return pairs_; }
+
+  /// Run the x86-64 baseline (SSE2) sums instead of the best the CPU offers (for comparisons).
+  void use_baseline_instructions(bool on) noexcept;
+  /// "sse2", "avx2" or "avx512": the range sums in use.
+  const char* instruction_set() const noexcept { return functions_->instruction_set; }
+
+ private:
+  pair_sums::Sources sources_for(const ParticleStore& store) const;
+  pair_sums::RangeFunction range_function(bool gradient) const noexcept;
+
+  template <bool Gradient, class Search>
+  void run_at_particles(const Search& search, ParticleStore& store) const;
+  template <bool Gradient, class Search>
+  void run_at_points(const Search& search, const ParticleStore& store, std::span<const Eigen::Vector3d> points,
+                     std::span<double> out, std::span<Eigen::Vector3d> gradient) const;
+
+  KernelKind kind_;
+  const pair_sums::RangeFunctions* functions_;
+  AlignedVector<double> width_, inv_scale_, weight_, grad_weight_;
+  mutable std::uint64_t pairs_ = 0;
+};
+
+template <bool Gradient, class Search>
+void DensityEstimator::run_at_particles(const Search& search, ParticleStore& store) const {
+  const pair_sums::Sources src = sources_for(store);
+  const pair_sums::RangeFunction sum_range = range_function(Gradient);
+  const auto n = static_cast<std::ptrdiff_t>(store.size());
+  const double* x = store.x.data();
+  const double* y = store.y.data();
+  const double* z = store.z.data();
+  double* psi = store.psi.data();
+  double* gx = store.gx.data();
+  double* gy = store.gy.data();
+  double* gz = store.gz.data();
+  std::uint64_t pairs = 0;
+  // Dynamic chunks: neighbour counts vary a lot across a nematic state. Integer pair counts
+  // make the only cross-thread reduction order-independent.
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const double ux = x[i], uy = y[i], uz = z[i];
+    pair_sums::Sums s;
+    search.for_each_candidate_range(ux, uy, uz,
+                                    [&](std::size_t b, std::size_t e) { sum_range(src, b, e, ux, uy, uz, s); });
+    psi[i] = s.psi;
+    if constexpr (Gradient) {
+      // Σ g (v − (u·v)u) = −T + (R/2) u   (pair_sums.hpp).
+      gx[i] = 0.5 * s.radial * ux - s.tx;
+      gy[i] = 0.5 * s.radial * uy - s.ty;
+      gz[i] = 0.5 * s.radial * uz - s.tz;
+    }
+    pairs += static_cast<std::uint64_t>(s.pairs);
+  }
+  pairs_ = pairs;
+}
+
+template <bool Gradient, class Search>
+void DensityEstimator::run_at_points(const Search& search, const ParticleStore& store,
+                                     std::span<const Eigen::Vector3d> points, std::span<double> out,
+                                     std::span<Eigen::Vector3d> gradient) const {
+  if (out.size() != points.size()) throw_invalid("out.size()", out.size(), "equal to points.size()");
+  if (Gradient && gradient.size() != points.size())
+    throw_invalid("gradient.size()", gradient.size(), "equal to points.size()");
+  for (const auto& p : points)
+    if (!(std::abs(p.squaredNorm() - 1.0) < 1e-12)) throw_invalid("points", p.norm(), "unit vectors (|p| = 1)");
+  const pair_sums::Sources src = sources_for(store);
+  const pair_sums::RangeFunction sum_range = range_function(Gradient);
+  const auto n = static_cast<std::ptrdiff_t>(points.size());
+  std::uint64_t pairs = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const double ux = points[i].x(), uy = points[i].y(), uz = points[i].z();
+    pair_sums::Sums s;
+    search.for_each_candidate_range(ux, uy, uz,
+                                    [&](std::size_t b, std::size_t e) { sum_range(src, b, e, ux, uy, uz, s); });
+    out[i] = s.psi;
+    if constexpr (Gradient)
+      gradient[i] = Eigen::Vector3d(0.5 * s.radial * ux - s.tx, 0.5 * s.radial * uy - s.ty,
+                                    0.5 * s.radial * uz - s.tz);
+    pairs += static_cast<std::uint64_t>(s.pairs);
+  }
+  pairs_ = pairs;
+}
+
+template <class Search>
+void DensityEstimator::density_at(const Search& search, const ParticleStore& store,
+                                  std::span<const Eigen::Vector3d> points, std::span<double> out) const {
+  run_at_points<false>(search, store, points, out, {});
+}
+
+template <class Search>
+void DensityEstimator::density_and_gradient_at(const Search& search, const ParticleStore& store,
+                                               std::span<const Eigen::Vector3d> points, std::span<double> out,
+                                               std::span<Eigen::Vector3d> gradient) const {
+  run_at_points<true>(search, store, points, out, gradient);
+}
+
+}  // namespace kinsph

@@ -1,0 +1,69 @@
+#include "kernels/pair_sums.hpp"
+
+#include <cstddef>
+
+#include "kernels/fast_math.hpp"
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#include <immintrin.h>
+#define KINSPH_PAIR_SUMS_X86 1
+#endif
+
+namespace kinsph::pair_sums {
+
+#ifdef KINSPH_PAIR_SUMS_X86
+
+// The same body three times, each compiled for its instruction set; only the one the CPU
+// supports is ever called (see best_range_functions).
+namespace isa_baseline {
+#define KINSPH_PAIR_LANES 2
+#include "kernels/pair_sums_body.hpp"
+#undef KINSPH_PAIR_LANES
+}  // namespace isa_baseline
+
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+namespace isa_avx2 {
+#define KINSPH_PAIR_LANES 4
+#include "kernels/pair_sums_body.hpp"
+#undef KINSPH_PAIR_LANES
+}  // namespace isa_avx2
+#pragma GCC pop_options
+
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq,avx512vl,avx2,fma")
+namespace isa_avx512 {
+#define KINSPH_PAIR_LANES 8
+#include "kernels/pair_sums_body.hpp"
+#undef KINSPH_PAIR_LANES
+}  // namespace isa_avx512
+#pragma GCC pop_options
+
+namespace {
+RangeFunctions with_name(RangeFunctions f, const char* name) {
+  f.instruction_set = name;
+  return f;
+}
+}  // namespace
+
+const RangeFunctions& baseline_range_functions() noexcept {
+  static const RangeFunctions f = with_name(isa_baseline::functions, "sse2");
+  return f;
+}
+
+const RangeFunctions& best_range_functions() noexcept {
+  static const RangeFunctions f = [] {
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq"))
+      return with_name(isa_avx512::functions, "avx512");
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return with_name(isa_avx2::functions, "avx2");
+    return baseline_range_functions();
+  }();
+  return f;
+}
+
+#else
+#error "kernels/pair_sums.cpp: only x86-64 with GCC is provided for now"
+#endif
+
+}  // namespace kinsph::pair_sums

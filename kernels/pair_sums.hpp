@@ -1,0 +1,63 @@
+#pragma once
+// The hot loops of the SPH estimates: the kernel sum of one query point u over one contiguous
+// slot range [begin, end) of source particles (scatter form, ghosts folded in). A search hands
+// these ranges to DensityEstimator, which calls one of these per range and per query.
+//
+// Per pair (all lanes computed, then blended by the support mask; no other branch):
+//   d = u·u_j; s = sign d (the nearer of j and its ghost −u_j, since h_j ≤ π/4 at most one
+//   of them reaches u); keep = |d| > cos(2h_j)   — the one support test, as in pair_predicate;
+//   e = u − s·u_j, c² = |e|², c = √c²            — chord, accurate as θ → 0;
+//   cusp/spline: θ = 2 asin(c/2) (fast_asin, polynomial), q = θ/h_j, K(q), −K'(q);
+//                gradient weight −K'(q)·w_j/(h_j sin θ), sin θ = c·√(1 − c²/4)  (2 √, 1 ÷);
+//   wendland:    q = c/sin h_j, K(q) = (1−q/2)^4(1+2q); its gradient weight 5(1−q/2)^3·w_j/sin²h_j
+//                has no 1/c singularity and needs neither asin nor a division (1 √).
+// The gradient of a pair is weight·(v − (u·v)u) with v = s·u_j, written −e + (c²/2)u (exact
+// for unit vectors since 1 − u·v = c²/2), so the sums are T = Σ weight·e and R = Σ weight·c²
+// and ∇ψ = −T + (R/2)·u — no cancellation for close pairs.
+// The self pair and coincident pairs (c = 0) add K(0) to ψ and nothing to ∇ψ (§5.1).
+//
+// These functions are compiled for three instruction sets (x86-64 baseline SSE2, AVX2+FMA,
+// AVX-512) and the best one for the running CPU is picked once at run time, so the default
+// (non -march=native) build is fast too. Within one binary on one CPU the summation order is fixed:
+// results do not depend on the thread count.
+#include <cstddef>
+
+namespace kinsph::pair_sums {
+
+/// Per-slot source data, every pointer to an array of the store's length.
+struct Sources {
+  const double* x;
+  const double* y;
+  const double* z;
+  const double* cos_support;  // cos(2 h_j)
+  const double* inv_scale;    // 1/h_j (cusp, spline) or 1/sin h_j (Wendland)
+  const double* weight;       // 1/(2N A(h_j))
+  const double* grad_weight;  // weight/h_j (cusp, spline) or 5·weight/sin²h_j (Wendland)
+};
+
+/// Partial sums for one query point; `pairs` counts kept (in-support) pairs.
+struct Sums {
+  double psi = 0.0;
+  double tx = 0.0, ty = 0.0, tz = 0.0;
+  double radial = 0.0;
+  double pairs = 0.0;  // a double so that the vector loop reduces it like the others
+};
+
+/// Adds the sums of query u over the source slots [begin, end) to `out`.
+using RangeFunction = void (*)(const Sources& sources, std::size_t begin, std::size_t end, double ux, double uy,
+                               double uz, Sums& out) noexcept;
+
+/// One range function per kernel shape, density only or density and gradient.
+struct RangeFunctions {
+  RangeFunction cusp_density, cusp_density_gradient;
+  RangeFunction spline_density, spline_density_gradient;
+  RangeFunction wendland_density, wendland_density_gradient;
+  const char* instruction_set;
+};
+
+/// The fastest set this CPU runs (AVX-512, else AVX2+FMA, else the x86-64 baseline), chosen once.
+const RangeFunctions& best_range_functions() noexcept;
+/// The x86-64 baseline (SSE2, 2 doubles per vector) set, whatever the CPU.
+const RangeFunctions& baseline_range_functions() noexcept;
+
+}  // namespace kinsph::pair_sums

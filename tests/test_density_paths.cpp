@@ -1,0 +1,162 @@
+// The vectorised sums against independent paths: the scalar reference loop (libm atan2,
+// branches), the x86-64 baseline instruction set, 1 vs 2 threads, and a different search.
+#include <doctest/doctest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "kernels/density_reference.hpp"
+#include "kernels/density_sum.hpp"
+#include "search/brute_force_search.hpp"
+#include "search/cell_list_search.hpp"
+#include "test_density_support.hpp"
+
+using namespace kinsph;
+
+namespace {
+
+constexpr KernelKind all_kinds[] = {KernelKind::cusp, KernelKind::spline, KernelKind::wendland};
+
+// A sharp state with widths spread over the whole allowed range, so every path meets wide and
+// narrow kernels, close pairs and pairs at the support edge.
+ParticleStore mixed_state(std::size_t n, std::uint64_t seed) {
+  ParticleStore s;
+  test::sample_watson(s, n, 10.0, seed);
+  std::mt19937_64 rng(seed + 1);
+  std::uniform_real_distribution<double> width(0.05, std::numbers::pi / 4);
+  for (std::size_t i = 0; i < n; ++i) s.set_width(i, width(rng));
+  return s;
+}
+
+// Tolerances. Every pair term is computed to a few ulp on each path; ψ is a sum of positive
+// terms, so the paths differ by ≲ (few + summation depth)·ε·ψ — with ≲ 10³ terms per sum and
+// the lane-wise summation of the vector path, 1e-13·ψ (the figure) bounds it. Gradient
+// terms have either sign; their absolute sum is at most max|K'|/h_min · ψ ≤ 1.5 ψ / h_min, the
+// scale against which the same 1e-13 is applied.
+void check_close(const ParticleStore& a, const ParticleStore& b, double h_min) {
+  double worst_psi = 0.0, worst_grad = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    worst_psi = std::max(worst_psi, std::abs(a.psi[i] - b.psi[i]) / a.psi[i]);
+    const double scale = 1.5 * a.psi[i] / h_min;
+    worst_grad = std::max({worst_grad, std::abs(a.gx[i] - b.gx[i]) / scale, std::abs(a.gy[i] - b.gy[i]) / scale,
+                           std::abs(a.gz[i] - b.gz[i]) / scale});
+  }
+  MESSAGE("worst relative difference: psi " << worst_psi << ", gradient " << worst_grad);
+  CHECK(worst_psi < 1e-13);
+  CHECK(worst_grad < 1e-13);
+}
+
+}  // namespace
+
+TEST_CASE("vectorised sums match the scalar reference loop to 1e-13") {
+  for (KernelKind kind : all_kinds) {
+    const std::string kind_name = to_string(kind);
+    CAPTURE(kind_name);
+    ParticleStore fast = mixed_state(3000, 11);
+    ParticleStore slow = fast;
+    test::AllPairsSearch search;
+    search.build(fast);
+    DensityEstimator est(kind);
+    est.prepare(fast);
+    est.density_and_gradient(search, fast);
+    const std::size_t pairs = density_and_gradient_reference(kind, search, slow);
+    CHECK(est.pair_evaluations() == pairs);
+    check_close(slow, fast, 0.05);
+    // The density-only pass gives the same ψ as the fused one, bit for bit or to rounding.
+    ParticleStore only = fast;
+    est.density(search, only);
+    for (std::size_t i = 0; i < fast.size(); ++i) REQUIRE(only.psi[i] == doctest::Approx(fast.psi[i]).epsilon(1e-14));
+  }
+}
+
+TEST_CASE("baseline (SSE2) and best instruction sets agree to 1e-13") {
+  for (KernelKind kind : all_kinds) {
+    const std::string kind_name = to_string(kind);
+    CAPTURE(kind_name);
+    ParticleStore best = mixed_state(2000, 12);
+    ParticleStore base = best;
+    test::AllPairsSearch search;
+    search.build(best);
+    DensityEstimator est(kind);
+    est.prepare(best);
+    est.density_and_gradient(search, best);
+    MESSAGE("best instruction set: " << std::string(est.instruction_set()));
+    est.use_baseline_instructions(true);
+    CHECK(std::string(est.instruction_set()) == "sse2");
+    est.density_and_gradient(search, base);
+    check_close(base, best, 0.05);
+  }
+}
+
+TEST_CASE("1 and 2 threads give bitwise identical results") {
+  for (KernelKind kind : all_kinds) {
+    const std::string kind_name = to_string(kind);
+    CAPTURE(kind_name);
+    ParticleStore one = mixed_state(4000, 13);
+    CellListSearch search;
+    search.build(one);
+    ParticleStore two = one;
+    DensityEstimator est(kind);
+    est.prepare(one);
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    est.density_and_gradient(search, one);
+    omp_set_num_threads(2);
+    est.density_and_gradient(search, two);
+    omp_set_num_threads(saved);
+    const std::size_t bytes = one.size() * sizeof(double);
+    CHECK(std::memcmp(one.psi.data(), two.psi.data(), bytes) == 0);
+    CHECK(std::memcmp(one.gx.data(), two.gx.data(), bytes) == 0);
+    CHECK(std::memcmp(one.gy.data(), two.gy.data(), bytes) == 0);
+    CHECK(std::memcmp(one.gz.data(), two.gz.data(), bytes) == 0);
+  }
+}
+
+TEST_CASE("brute-force and cell-list driven sums agree to 1e-13") {
+  for (KernelKind kind : all_kinds) {
+    const std::string kind_name = to_string(kind);
+    CAPTURE(kind_name);
+    ParticleStore brute = mixed_state(5000, 14);
+    ParticleStore cells = brute;
+    BruteForceSearch bf;
+    bf.build(brute);
+    CellListSearch cl;
+    cl.build(cells);  // reorders: compare particle by particle through the ids
+    DensityEstimator est(kind);
+    est.prepare(brute);
+    est.density_and_gradient(bf, brute);
+    const std::uint64_t brute_pairs = est.pair_evaluations();
+    est.prepare(cells);
+    est.density_and_gradient(cl, cells);
+    CHECK(est.pair_evaluations() == brute_pairs);
+    ParticleStore aligned = brute;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      const std::uint32_t i = cells.id[k];
+      aligned.psi[i] = cells.psi[k], aligned.gx[i] = cells.gx[k], aligned.gy[i] = cells.gy[k],
+      aligned.gz[i] = cells.gz[k];
+    }
+    check_close(brute, aligned, 0.05);
+  }
+}
+
+TEST_CASE("a store that no longer matches prepare() is refused") {
+  ParticleStore s = mixed_state(100, 15);
+  test::AllPairsSearch search;
+  search.build(s);
+  DensityEstimator est(KernelKind::cusp);
+  est.prepare(s);
+  s.set_width(3, 0.2);
+  CHECK_THROWS_AS(est.density(search, s), InvalidArgument);
+  ParticleStore bigger = mixed_state(101, 15);
+  CHECK_THROWS_AS(est.density(search, bigger), InvalidArgument);
+  s.set_width(3, 0.9);  // beyond π/4: support and ghost support would overlap
+  CHECK_THROWS_AS(est.prepare(s), InvalidArgument);
+  CHECK_THROWS_AS(est.prepare(ParticleStore{}), InvalidArgument);
+  CHECK_THROWS_AS(DensityEstimator(static_cast<KernelKind>(7)), InvalidArgument);
+}
