@@ -12,8 +12,14 @@ void BruteForceSearch::build(ParticleStore& store) {
 }
 
 NeighbourList BruteForceSearch::neighbour_list(const ParticleStore& store) const {
+  NeighbourList out;
+  neighbour_list(store, out);
+  return out;
+}
+
+void BruteForceSearch::neighbour_list(const ParticleStore& store, NeighbourList& out) const {
   if (store.size() != n_) throw_invalid("store.size()", store.size(), "the size the search was built for");
-  return search_detail::collect_neighbours(*this, store);
+  search_detail::collect_neighbours(*this, store, out);
 }
 
 }  // namespace kinsph

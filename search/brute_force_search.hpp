@@ -20,6 +20,8 @@ class BruteForceSearch {
 
   /// All real and ghost pairs of every particle (OpenMP over queries, thread-count independent).
   NeighbourList neighbour_list(const ParticleStore& store) const;
+  /// Same, into `out`, reusing its capacity (no page faults when called every step).
+  void neighbour_list(const ParticleStore& store, NeighbourList& out) const;
 
   std::size_t size() const noexcept { return n_; }
 

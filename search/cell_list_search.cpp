@@ -98,8 +98,14 @@ void CellListSearch::build(ParticleStore& store) {
 }
 
 NeighbourList CellListSearch::neighbour_list(const ParticleStore& store) const {
+  NeighbourList out;
+  neighbour_list(store, out);
+  return out;
+}
+
+void CellListSearch::neighbour_list(const ParticleStore& store, NeighbourList& out) const {
   if (store.size() != n_) throw_invalid("store.size()", store.size(), "the size the search was built for");
-  return search_detail::collect_neighbours(*this, store);
+  search_detail::collect_neighbours(*this, store, out);
 }
 
 }  // namespace kinsph

@@ -53,6 +53,8 @@ class CellListSearch {
 
   /// All real and ghost pairs of every particle of the (built, same-order) store.
   NeighbourList neighbour_list(const ParticleStore& store) const;
+  /// Same, into `out`, reusing its capacity (no page faults when called every step).
+  void neighbour_list(const ParticleStore& store, NeighbourList& out) const;
 
   int width_class_count() const noexcept { return classes_; }
   /// Cells over all class grids (memory: 4 bytes each).

@@ -59,8 +59,14 @@ void ProjectionSortSearch::build(ParticleStore& store) {
 }
 
 NeighbourList ProjectionSortSearch::neighbour_list(const ParticleStore& store) const {
+  NeighbourList out;
+  neighbour_list(store, out);
+  return out;
+}
+
+void ProjectionSortSearch::neighbour_list(const ParticleStore& store, NeighbourList& out) const {
   if (store.size() != key_.size()) throw_invalid("store.size()", store.size(), "the size the search was built for");
-  return search_detail::collect_neighbours(*this, store);
+  search_detail::collect_neighbours(*this, store, out);
 }
 
 }  // namespace kinsph
