@@ -29,7 +29,9 @@ class BandedLU {
   int n_ = 0, kl_ = 0, ku_ = 0;
   std::size_t width_ = 0;
   std::vector<double> band_;
+  std::vector<double> multipliers_;  // column k's multipliers, contiguous: [k * kl + (r − k − 1)]
   std::vector<int> pivot_;
+  std::vector<int> row_end_;  // last column that can be nonzero in each row (grows only by pivoting)
 };
 
 }  // namespace kinsph::spectral

@@ -169,15 +169,16 @@ GalerkinOperator assemble_galerkin_operator(int L) {
 
 void combine_drift(const GalerkinOperator& op, const Eigen::Matrix3d& K, double* combined) {
   const size_t nnz = op.col.size();
-  for (size_t e = 0; e < nnz; ++e) combined[e] = 0.0;
-  for (int a = 0; a < 3; ++a) {
-    for (int b = 0; b < 3; ++b) {
-      const double k = K(a, b);
-      if (k == 0.0) continue;
-      const double* v = op.value[static_cast<size_t>(3 * a + b)].data();
-      for (size_t e = 0; e < nnz; ++e) combined[e] += k * v[e];
-    }
+  const double* v[9];
+  double k[9];
+  for (int ab = 0; ab < 9; ++ab) {
+    v[ab] = op.value[static_cast<size_t>(ab)].data();
+    k[ab] = K(ab / 3, ab % 3);
   }
+  // One pass over the nine value arrays (memory-bound); the sum order is fixed.
+  for (size_t e = 0; e < nnz; ++e)
+    combined[e] = ((k[0] * v[0][e] + k[1] * v[1][e]) + (k[2] * v[2][e] + k[3] * v[3][e])) +
+                  ((k[4] * v[4][e] + k[5] * v[5][e]) + (k[6] * v[6][e] + k[7] * v[7][e])) + k[8] * v[8][e];
 }
 
 void sparse_multiply(const GalerkinOperator& op, const double* values, const double* x, double* y) {

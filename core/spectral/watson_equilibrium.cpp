@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/exact_elongation.hpp"
 #include "core/spectral/gauss_legendre.hpp"
 #include "core/spectral/real_harmonics.hpp"
 
@@ -16,39 +17,15 @@ const GaussLegendreRule& axis_rule() {
   return rule;
 }
 
-/// ⟨P₂(x)⟩ under exp(k x²) on [−1, 1]; the factor exp(−k) keeps large k finite.
-double watson_p2_local(double k) {
-  const GaussLegendreRule& rule = axis_rule();
-  double z = 0.0, p2 = 0.0;
-  for (std::size_t q = 0; q < rule.x.size(); ++q) {
-    const double x = rule.x[q];
-    const double w = rule.w[q] * std::exp(k * (x * x - 1.0));
-    z += w;
-    p2 += w * 0.5 * (3.0 * x * x - 1.0);
-  }
-  return p2 / z;
-}
-
 }  // namespace
 
 double rest_nematic_watson_kappa(double U) {
   if (!std::isfinite(U)) throw_invalid("U", U, "a finite number");
-  auto excess = [U](double s) { return watson_p2_local(1.5 * U * s) - s; };
-  // The stable nematic is the largest root of s = ⟨P₂⟩(3Us/2); excess < 0 just below s = 1.
-  double hi = 1.0 - 1e-12, lo = -1.0;
-  for (double s = 0.99; s > 0.005; s -= 0.01) {
-    if (excess(s) > 0.0) {
-      lo = s;
-      break;
-    }
-    hi = s;
-  }
-  if (lo < 0.0) throw_invalid("U", U, "U above the rest-nematic threshold (about 4.4856) for a nematic initial state");
-  for (int it = 0; it < 200 && hi - lo > 1e-16; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (excess(mid) > 0.0 ? lo : hi) = mid;
-  }
-  return 1.5 * U * 0.5 * (lo + hi);
+  // Pe = 0 is the rest state; its branches come sorted by S, the stable nematic first.
+  const std::vector<ElongationSteadyState> branches = elongation_steady_states(U, 0.0);
+  if (branches.empty() || !(branches.front().S > 1e-8))
+    throw_invalid("U", U, "U above the rest-nematic threshold (about 4.4856) for a nematic initial state");
+  return branches.front().watson_kappa;
 }
 
 Eigen::VectorXd watson_coefficients(int L, double k, const Eigen::Vector3d& n) {

@@ -5,7 +5,8 @@
 
 namespace kinsph::spectral {
 
-/// Watson parameter k of the stable (largest-s) rest nematic at strength U; throws
+/// Watson parameter k of the stable (largest-s) rest nematic at strength U (from
+/// core/exact_elongation.hpp at Pe = 0); throws
 /// InvalidArgument("U") when U is below the threshold where a nematic branch exists (≈ 4.4856).
 double rest_nematic_watson_kappa(double U);
 
