@@ -166,7 +166,7 @@ void SpectralSolver::solve_step(double* b) {
   for (int i = 0; i < n_; ++i) b[i] = permuted_[band_position_[static_cast<size_t>(i)]];
 }
 
-double SpectralSolver::attempt_step(double h) {
+double SpectralSolver::attempt_step(double h, double step_end) {
   build_step_matrix(t_, h);
   const bool autonomous = model_.flow.is_constant();
   if (!autonomous) {
@@ -179,11 +179,17 @@ double SpectralSolver::attempt_step(double h) {
     spectral::sparse_multiply(op_, kappa_dot_values_.data(), c_.data(), dfdt_.data());
     dfdt_ = -dfdt_;
   }
+  // Stages at the step's end are evaluated just inside the step: a piecewise-constant κ(t) that
+  // switches at a step boundary then acts on the step that follows, not on the one that lands.
+  const double last_inside = std::nextafter(step_end, -std::numeric_limits<double>::infinity());
   struct Adapter {
     SpectralSolver& self;
-    void rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& out) { self.rhs(t, y.data(), out.data()); }
+    double last_inside;
+    void rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& out) {
+      self.rhs(std::min(t, last_inside), y.data(), out.data());
+    }
     void solve(Eigen::VectorXd& b) { self.solve_step(b.data()); }
-  } adapter{*this};
+  } adapter{*this, last_inside};
   rodas4::step(adapter, t_, h, c_, autonomous ? nullptr : &dfdt_, trial_, k_, stage_y_, stage_rhs_);
   double err = 0.0;
   const Eigen::VectorXd& estimate = k_[rodas4::stages - 1];
@@ -202,7 +208,7 @@ void SpectralSolver::advance_to(double t_target) {
     const double remaining = t_target - t_;
     const bool clipped = h_ >= remaining;
     const double h = clipped ? remaining : h_;
-    const double err = attempt_step(h);
+    const double err = attempt_step(h, clipped ? t_target : t_ + h);
     if (err <= 1.0) {
       c_.swap(trial_);
       t_ = clipped ? t_target : t_ + h;

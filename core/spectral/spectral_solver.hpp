@@ -71,8 +71,9 @@ class SpectralSolver final : public Solver {
   void rhs(double t, const double* c, double* f);
   void build_step_matrix(double t, double h);
   void solve_step(double* b);
-  /// One attempted step of size h from (t_, c_); returns the scaled error norm, result in trial_.
-  double attempt_step(double h);
+  /// One attempted step of size h from (t_, c_) to step_end; returns the scaled error norm
+  /// (≤ 1: accept), the result in trial_.
+  double attempt_step(double h, double step_end);
 
   DoiModel model_;
   SpectralOptions options_;
