@@ -5,7 +5,7 @@
 
 #include "core/bd/block_update.hpp"
 #include "core/bd/initial_rods.hpp"
-#include "core/bd/matrix_exponential.hpp"
+#include "core/bd/rod_step.hpp"
 #include "core/bd/rod_density.hpp"
 #include "core/bd/rod_moments.hpp"
 #include "core/errors.hpp"
@@ -61,14 +61,7 @@ void BrownianSolver::step(double h) {
   const Eigen::Matrix3d uu_mid = uu_ + (0.5 * h) * uu_rate_;
   const Eigen::Matrix3d S = uu_mid - Eigen::Matrix3d::Identity() / 3.0;
   const Eigen::Matrix3d A = model_.flow.kappa(time_ + 0.5 * h) + (3.0 * model_.U) * S;
-  const Eigen::Matrix3d M = bd::matrix_exponential((0.5 * h) * A);
-  bd::StepCoefficients c{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) c.m[3 * i + j] = M(i, j);
-  // h_eff = h/(1 + h/3) = h − h²/3 + O(h³) (rod_step.hpp), and stays positive for any h.
-  const double sigma = std::sqrt(2.0 * h / (1.0 + h / 3.0));
-  c.xi_large = sigma * bd::four_point_large;
-  c.xi_small = sigma * bd::four_point_small;
+  const bd::StepCoefficients c = bd::step_coefficients(A, h);
 
   const std::size_t n = x_.size();
   const auto blocks = static_cast<std::ptrdiff_t>(block_sums_.size());

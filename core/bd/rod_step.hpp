@@ -31,6 +31,7 @@
 //
 // The second normalisation of the move is skipped: the second drift half step divides by its
 // own norm and M(w/|w|)/|M(w/|w|)| = M w/|M w|. So each rod costs two 1/√ per step.
+#include <Eigen/Dense>
 #include <cstdint>
 
 #include "core/bd/inverse_sqrt.hpp"
@@ -49,6 +50,11 @@ struct StepCoefficients {
   double xi_large;   // σ·a
   double xi_small;   // σ·b
 };
+
+/// The coefficients of a step of length h > 0 with the frozen drift matrix A (= κ + 3U S):
+/// M = exp((h/2)A), σ = √(2 h_eff) with h_eff = h/(1 + h/3) = h − h²/3 + O(h³) (positive for
+/// every h, unlike the truncated series).
+StepCoefficients step_coefficients(const Eigen::Matrix3d& A, double h);
 
 /// The j-th (0..2) scaled four-point variable σξ_j held in bits 3j..3j+2 of a random word:
 /// bit 3j is the sign, bits 3j+1..3j+2 both zero (probability 1/4) select the large value.
