@@ -4,6 +4,8 @@
 // convergence in L for the paper's shear case U = 4, Pe = 1, and time-dependent flows.
 #include <doctest/doctest.h>
 
+#include <omp.h>
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
@@ -266,4 +268,19 @@ TEST_CASE("time-dependent flows: start-up and cessation") {
     CHECK(S7 < 1e-2);
     CHECK(-std::log(S9 / S7) / 2.0 == doctest::Approx(1.2).epsilon(1e-2));
   }
+}
+
+TEST_CASE("results do not depend on the OpenMP thread count (bitwise)") {
+  // The solver runs serially on purpose (fixed operation order); this pins that down, since
+  // Eigen could otherwise thread its products.
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    SpectralSolver s = make(8.0, Flow::shear(21.0), 16, "isotropic", 1e-3);
+    s.advance_to(0.5);
+    return s.coefficients();
+  };
+  const int saved = omp_get_max_threads();
+  const Eigen::VectorXd one = run(1), two = run(2);
+  omp_set_num_threads(saved);
+  CHECK((one.array() == two.array()).all());
 }
