@@ -1,2 +1,47 @@
+// kinsph — command-line front end. Sub-commands: run, exact. Errors: one line on stderr, exit 2.
 #include <cstdio>
-int main() { std::puts("kinsph: under construction"); return 0; }
+#include <cstring>
+#include <exception>
+#include <iostream>
+
+#include "core/errors.hpp"
+#include "tools/commands.hpp"
+#include "tools/options.hpp"
+
+namespace {
+const char* kUsage =
+    "usage:\n"
+    "  kinsph run [--config FILE.toml] [--method sph|spectral|bd] [--flow elongation|shear|rest|custom]\n"
+    "             [--kappa \"k11,k12,k13,k21,k22,k23,k31,k32,k33\"] [--U 7.5] [--Pe 2]\n"
+    "             [--N 289] [--H 0.6] [--width adaptive|fixed] [--kernel cusp|spline|wendland]\n"
+    "             [--search cells|projection|brute] [--integrator euler|heun|rk4|adaptive] [--tol 1e-6]\n"
+    "             [--dt 0.03] [--t-end 10] [--every 0.1] [--seed 1]\n"
+    "             [--init isotropic|fibonacci|nematic-x|nematic-y|nematic-z] [--mean-field kernel|particles]\n"
+    "             [--pilot fixed|previous]\n"
+    "             [--L 24] [--perturb EPS] [--threads N] [--out run.csv] [--summary run.json] [--quiet]\n"
+    "  kinsph exact --U 7.5 --Pe 2 [--profile psi.csv] [--points 361]\n"
+    "With no options, `kinsph run` runs the paper's Fig. 5 case and prints S beside the exact value.\n";
+}
+
+int main(int argc, char** argv) {
+  const char* cmd = argc > 1 ? argv[1] : "run";
+  try {
+    if (std::strcmp(cmd, "run") == 0) return kinsph::cli::run_command(argc, argv);
+    if (std::strcmp(cmd, "exact") == 0) return kinsph::cli::exact_command(argc, argv);
+    if (std::strcmp(cmd, "help") == 0 || std::strcmp(cmd, "--help") == 0 || std::strcmp(cmd, "-h") == 0) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    std::cerr << "kinsph: error: unknown command '" << cmd << "' (allowed: run, exact, help)\n";
+    return 2;
+  } catch (const kinsph::cli::UsageError& e) {
+    std::cerr << "kinsph: error: " << e.message << '\n';
+    return 2;
+  } catch (const kinsph::InvalidArgument& e) {
+    std::cerr << "kinsph: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "kinsph: error: " << e.what() << '\n';
+    return 1;
+  }
+}

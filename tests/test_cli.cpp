@@ -1,0 +1,156 @@
+// The kinsph command: output formats and one-line errors for each bad input.
+#include <doctest/doctest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string kBinary = std::string(KINSPH_BINARY_DIR) + "/kinsph";
+const std::string kScratch = std::string(KINSPH_BINARY_DIR) + "/tests/cli_scratch";
+
+struct Result {
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Result run(const std::string& args) {
+  std::system(("mkdir -p " + kScratch).c_str());
+  const std::string out = kScratch + "/stdout", err = kScratch + "/stderr";
+  const int raw = std::system((kBinary + " " + args + " >" + out + " 2>" + err + " </dev/null").c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+std::size_t count_lines(const std::string& s) {
+  std::size_t n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("each bad input exits 2 with one line naming the option and the allowed range") {
+  struct Case {
+    std::string args, option;
+  };
+  const std::vector<Case> cases = {
+      {"run --bogus 1", "--bogus"},
+      {"run --N abc", "--N"},
+      {"run --N 0", "--N"},
+      {"run --N -5", "--N"},
+      {"run --N 2.5", "--N"},
+      {"run --H 0", "--H"},
+      {"run --H 0.9", "--H"},
+      {"run --H -0.1", "--H"},
+      {"run --dt 0", "--dt"},
+      {"run --dt -0.01", "--dt"},
+      {"run --dt nan", "--dt"},
+      {"run --U inf", "--U"},
+      {"run --Pe 1e999", "--Pe"},
+      {"run --t-end nan", "--t-end"},
+      {"run --every 0", "--every"},
+      {"run --kernel gauss", "--kernel"},
+      {"run --search kdtree", "--search"},
+      {"run --integrator rk5", "--integrator"},
+      {"run --method fem", "--method"},
+      {"run --init random", "--init"},
+      {"run --width variable", "--width"},
+      {"run --flow custom --kappa 1,0,0,0,0,0,0,0,0", "--kappa"},
+      {"run --flow custom --kappa 1,2,3", "--kappa"},
+      {"run --flow custom --kappa 0,1,0,0,x,0,0,0,0", "--kappa"},
+      {"run --flow custom", "--kappa"},
+      {"run --flow shear --kappa 0,1,0,0,0,0,0,0,0", "--kappa"},
+      {"run --tol 0", "--tol"},
+      {"run --threads 0", "--threads"},
+      {"run --method spectral --L 7", "--L"},
+      {"run --N", "--N"},
+      {"run --config /nonexistent/file.toml", "--config"},
+  };
+  for (const auto& c : cases) {
+    // Harmless defaults first: a later value of the same option (the case's) overrides them.
+    const Result r = run("run --t-end 0.01 --quiet " + c.args.substr(4));
+    INFO(c.args << " -> status " << r.status << ", stderr: " << r.err);
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find(c.option) != std::string::npos);
+    CHECK(r.err.find("allowed") != std::string::npos);
+  }
+}
+
+TEST_CASE("run writes the CSV header, a row every --every from t = 0, and the JSON summary") {
+  const std::string csv = kScratch + "/run.csv", json = kScratch + "/run.json";
+  const Result r = run("run --N 60 --t-end 0.3 --every 0.1 --out " + csv + " --summary " + json + " --quiet");
+  REQUIRE(r.status == 0);
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  CHECK(line.rfind("t,S,uu_xx,uu_xy,uu_xz,uu_yy,uu_yz,uu_zz", 0) == 0);
+  std::vector<double> times;
+  while (std::getline(in, line)) {
+    double t = std::stod(line.substr(0, line.find(',')));
+    times.push_back(t);
+    // ⟨uu⟩ has unit trace: columns 3, 6, 8 (xx, yy, zz).
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string item;
+    while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
+    REQUIRE(v.size() >= 8);
+    CHECK(v[2] + v[5] + v[7] == doctest::Approx(1.0).epsilon(1e-12));
+  }
+  REQUIRE(times.size() == 4);
+  for (int k = 0; k < 4; ++k) CHECK(times[k] == doctest::Approx(0.1 * k).epsilon(1e-12));
+  const std::string j = slurp(json);
+  for (const char* key : {"\"S_final\"", "\"uu_final\"", "\"steps\"", "\"wall_seconds\"", "\"N\": 60", "\"method\": \"sph\"",
+                          "\"parameters\"", "\"H\"", "\"dt\"", "\"kernel\"", "\"integrator\"", "\"U\"", "\"Pe\""})
+    CHECK_MESSAGE(j.find(key) != std::string::npos, key);
+  const auto open = j.find('[', j.find("\"uu_final\""));
+  const auto close = j.find(']', open);
+  const std::string nums = j.substr(open + 1, close - open - 1);
+  CHECK(std::count(nums.begin(), nums.end(), ',') == 8);
+}
+
+TEST_CASE("a TOML config carries options and the command line overrides it") {
+  const std::string cfg = kScratch + "/case.toml", json = kScratch + "/cfg.json";
+  run("help");
+  {
+    std::ofstream out(cfg);
+    out << "N = 40\nH = 0.5\nflow = \"shear\"\nPe = 1.0\nU = 4\nt-end = 0.05\n";
+  }
+  const Result r = run("run --config " + cfg + " --N 30 --summary " + json + " --quiet");
+  REQUIRE(r.status == 0);
+  const std::string j = slurp(json);
+  CHECK(j.find("\"N\": 30") != std::string::npos);
+  CHECK(j.find("\"flow\": \"shear\"") != std::string::npos);
+  CHECK(j.find("\"H\": 0.5") != std::string::npos);
+  {
+    std::ofstream out(cfg);
+    out << "N = \"many\"\n";
+  }
+  const Result bad = run("run --config " + cfg + " --quiet");
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("--N") != std::string::npos);
+}
+
+TEST_CASE("kinsph exact prints the prolate steady S and writes the profile") {
+  const std::string prof = kScratch + "/psi.csv";
+  const Result r = run("exact --U 7.5 --Pe 2 --profile " + prof);
+  REQUIRE(r.status == 0);
+  CHECK(std::stod(r.out) == doctest::Approx(0.877625452621740).epsilon(1e-12));
+  std::ifstream in(prof);
+  std::string header;
+  std::getline(in, header);
+  CHECK(header == "theta,psi");
+}

@@ -1,0 +1,295 @@
+// The SPH driver against the paper's cases and exact solutions, integrator orders, invariants.
+#include <doctest/doctest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/driver/sph_solver.hpp"
+#include "core/errors.hpp"
+#include "core/exact_elongation.hpp"
+
+using namespace kinsph;
+
+namespace {
+
+struct Trajectory {
+  std::vector<double> t, S;
+};
+
+Trajectory run_S(SphSolver& solver, double t_end, double every) {
+  Trajectory tr;
+  for (int k = 0;; ++k) {
+    const double target = std::min(t_end, k * every);
+    if (k > 0) solver.advance_to(target);
+    tr.t.push_back(solver.time());
+    tr.S.push_back(scalar_order_parameter(solver.second_moment()));
+    if (target >= t_end) break;
+  }
+  return tr;
+}
+
+double mean_after(const Trajectory& tr, double t0) {
+  double s = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < tr.t.size(); ++k)
+    if (tr.t[k] >= t0) {
+      s += tr.S[k];
+      ++n;
+    }
+  return s / n;
+}
+
+// Positions ordered by particle id (the search reorders slots).
+std::vector<double> positions_by_id(const ParticleStore& p) {
+  std::vector<double> out(3 * p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    out[3 * p.id[k] + 0] = p.x[k];
+    out[3 * p.id[k] + 1] = p.y[k];
+    out[3 * p.id[k] + 2] = p.z[k];
+  }
+  return out;
+}
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) m = std::max(m, std::abs(a[k] - b[k]));
+  return m;
+}
+
+SphOptions paper_options(std::size_t N, double H, double dt) {
+  SphOptions o;
+  o.N = N;
+  o.H = H;
+  o.dt = dt;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("paper Fig. 5: elongation U=7.5 Pe=2 N=289 H=0.6 Dt=0.03 reaches the exact S within 1%") {
+  const double exact = elongation_steady_state(7.5, 2.0).S;
+  SphSolver solver({7.5, Flow::elongation(2.0)}, paper_options(289, 0.6, 0.03));
+  solver.on_warning = {};
+  const auto tr = run_S(solver, 10.0, 0.1);
+  const double steady = mean_after(tr, 6.0);
+  MESSAGE("steady S = " << steady << ", exact " << exact);
+  CHECK(std::abs(steady - exact) < 0.01 * exact);  // the paper's stated accuracy for this case
+}
+
+TEST_CASE("paper Fig. 4: elongation with N=129 reaches the exact S within 1.5%") {
+  const double exact = elongation_steady_state(7.5, 2.0).S;
+  SphSolver solver({7.5, Flow::elongation(2.0)}, paper_options(129, 0.6, 0.03));
+  solver.on_warning = {};
+  const auto tr = run_S(solver, 10.0, 0.1);
+  const double steady = mean_after(tr, 6.0);
+  MESSAGE("steady S = " << steady << ", exact " << exact);
+  CHECK(std::abs(steady - exact) < 0.015 * exact);
+}
+
+TEST_CASE("rest nematic at U=8 from a nematic start holds S within 1% of 0.84063") {
+  const double exact = elongation_steady_state(8.0, 0.0).S;
+  CHECK(exact == doctest::Approx(0.840634306486571).epsilon(1e-12));
+  SphOptions o = paper_options(289, 0.6, 0.02);
+  o.init = "nematic-z";
+  SphSolver solver({8.0, Flow::rest()}, o);
+  solver.on_warning = {};
+  const auto tr = run_S(solver, 4.0, 0.2);
+  // At t = 0 the particles are exact Watson samples, and the kernel moment of Eq. 10 is smoothed
+  // by the widths (S_kernel ≈ (α−β)·S_raw, about 10% low at h ≈ 0.35); the SPH dynamics relaxes
+  // within t ~ 1/6 (the l = 2 rate) to its own equilibrium, whose kernel moment is the one judged.
+  for (std::size_t k = 0; k < tr.t.size(); ++k) {
+    if (tr.t[k] < 1.0) continue;
+    INFO("t = " << tr.t[k]);
+    CHECK(std::abs(tr.S[k] - exact) < 0.01 * exact);
+  }
+}
+
+TEST_CASE("U=4 Pe=0: an isotropic start stays isotropic") {
+  // For N independent uniform points, N·S² of the raw moments is χ²₅/5 (5 components of a
+  // traceless tensor, E[S²] = 1/N); the kernel moments shrink S by (α−β) < 1 and the SPH
+  // repulsion only makes the points more uniform. P(S > 4/√N) = P(χ²₅ > 80) < 1e-15.
+  const std::size_t N = 500;
+  SphSolver solver({4.0, Flow::rest()}, paper_options(N, 0.5, 0.02));
+  solver.on_warning = {};
+  const auto tr = run_S(solver, 3.0, 0.25);
+  for (double S : tr.S) CHECK(S < 4.0 / std::sqrt(double(N)));
+}
+
+TEST_CASE("Euler, Heun and RK4 converge at orders 1, 2 and 4 on the N-particle ODE") {
+  // Fixed widths make the right-hand side a smooth function of the positions. Richardson:
+  // with e(dt) ≈ C dt^p, (y_dt − y_dt/2)/(y_dt/2 − y_dt/4) → 2^p.
+  for (auto [kind, p] : {std::pair{IntegratorKind::euler, 1}, std::pair{IntegratorKind::heun, 2},
+                         std::pair{IntegratorKind::rk4, 4}}) {
+    std::vector<std::vector<double>> y;
+    for (double dt : {0.04, 0.02, 0.01}) {
+      SphOptions o = paper_options(60, 0.5, dt);
+      o.width = WidthMode::fixed;
+      o.init = "fibonacci";
+      o.integrator = kind;
+      o.search = SearchKind::brute;
+      SphSolver solver({4.0, Flow::shear(1.0)}, o);
+      solver.on_warning = {};
+      solver.advance_to(0.4);
+      y.push_back(positions_by_id(solver.particles()));
+    }
+    const double ratio = max_difference(y[0], y[1]) / max_difference(y[1], y[2]);
+    const double expected = std::pow(2.0, p);
+    INFO(to_string(kind) << ": ratio " << ratio << ", expected " << expected);
+    // The leading error term dominates to within a relative O(dt) correction: allow ±25%.
+    CHECK(ratio > 0.75 * expected);
+    CHECK(ratio < 1.25 * expected);
+  }
+}
+
+TEST_CASE("adaptive Bogacki-Shampine: the error falls with the tolerance") {
+  auto run = [](double tol) {
+    SphOptions o = paper_options(60, 0.5, 0.05);
+    o.width = WidthMode::fixed;
+    o.init = "fibonacci";
+    o.integrator = IntegratorKind::adaptive;
+    o.tol = tol;
+    o.search = SearchKind::brute;
+    SphSolver solver({4.0, Flow::shear(1.0)}, o);
+    solver.advance_to(0.4);
+    return std::pair{positions_by_id(solver.particles()), solver.steps()};
+  };
+  SphOptions ref = paper_options(60, 0.5, 0.0025);
+  ref.width = WidthMode::fixed;
+  ref.init = "fibonacci";
+  ref.integrator = IntegratorKind::rk4;
+  ref.search = SearchKind::brute;
+  SphSolver reference({4.0, Flow::shear(1.0)}, ref);
+  reference.advance_to(0.4);
+  const auto exact = positions_by_id(reference.particles());
+  const auto [coarse, n_coarse] = run(1e-4);
+  const auto [fine, n_fine] = run(1e-7);
+  const double e_coarse = max_difference(coarse, exact), e_fine = max_difference(fine, exact);
+  MESSAGE("tol 1e-4: err " << e_coarse << " in " << n_coarse << " steps; tol 1e-7: err " << e_fine << " in " << n_fine);
+  CHECK(e_fine < e_coarse / 30.0);  // 1000× tighter tolerance, error ∝ tol^(3/3)… at least 30× smaller
+  CHECK(n_fine > n_coarse);
+  CHECK(e_fine < 1e-5);
+}
+
+TEST_CASE("points stay unit length to 1e-14 over 10^4 steps") {
+  SphOptions o = paper_options(50, 0.6, 0.001);
+  o.search = SearchKind::brute;
+  SphSolver solver({7.5, Flow::elongation(2.0)}, o);
+  solver.on_warning = {};
+  solver.advance_to(10.0);
+  CHECK(solver.steps() == 10000);
+  const auto& p = solver.particles();
+  double worst = 0;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    worst = std::max(worst, std::abs(std::sqrt(p.x[k] * p.x[k] + p.y[k] * p.y[k] + p.z[k] * p.z[k]) - 1.0));
+  CHECK(worst < 1e-14);
+}
+
+TEST_CASE("1- and 2-thread trajectories are bitwise identical") {
+  for (auto search : {SearchKind::cells, SearchKind::projection}) {
+    std::vector<std::vector<double>> y;
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      SphOptions o = paper_options(1500, 0.4, 0.01);
+      o.search = search;
+      o.integrator = IntegratorKind::heun;
+      SphSolver solver({4.0, Flow::shear(1.0)}, o);
+      solver.on_warning = {};
+      solver.advance_to(0.2);
+      y.push_back(positions_by_id(solver.particles()));
+    }
+    omp_set_num_threads(2);
+    CHECK(y[0] == y[1]);
+  }
+}
+
+TEST_CASE("the stable-step estimate separates growing from decaying particle noise") {
+  // A quasi-uniform set at rest with fixed widths: explicit Euler below the estimated limit
+  // damps the lattice noise in ψ; well above it the fastest mode is amplified.
+  auto spread_after = [](double factor) {
+    SphOptions o = paper_options(3000, 0.12, 1.0);
+    o.width = WidthMode::fixed;
+    o.init = "isotropic";
+    SphSolver probe({0.0, Flow::rest()}, o);
+    probe.step(1e-6);  // one tiny step, so the estimate sees the rates
+    o.dt = factor * probe.stable_step();
+    SphSolver solver({0.0, Flow::rest()}, o);
+    solver.on_warning = {};
+    for (int k = 0; k < 40; ++k) solver.step(o.dt);
+    const auto& p = solver.particles();
+    double lo = 1e300, hi = 0;
+    for (double v : p.psi) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    return (hi - lo) / (hi + lo);
+  };
+  const double stable = spread_after(0.5), unstable = spread_after(2.0);
+  MESSAGE("relative psi spread after 40 steps: dt = 0.5 limit " << stable << ", 2 limit " << unstable);
+  CHECK(stable < unstable);
+}
+
+TEST_CASE("a fixed dt above the stable estimate warns; the warning names dt and the limit") {
+  SphOptions o = paper_options(801, 0.3, 0.05);
+  SphSolver solver({4.0, Flow::shear(1.0)}, o);
+  std::string warning;
+  solver.on_warning = [&](const std::string& w) { warning = w; };
+  solver.advance_to(0.5);
+  CHECK(warning.find("dt = 0.05") != std::string::npos);
+  CHECK(warning.find("stable step") != std::string::npos);
+}
+
+TEST_CASE("divergence guard: Pe = 1e4 with dt = 1 stops with a diagnostic and keeps the last good state") {
+  SphOptions o = paper_options(200, 0.5, 1.0);
+  SphSolver solver({4.0, Flow::elongation(1e4)}, o);
+  solver.on_warning = {};
+  bool thrown = false;
+  try {
+    solver.advance_to(50.0);
+  } catch (const RuntimeFailure& e) {
+    thrown = true;
+    const std::string msg = e.what();
+    CHECK(msg.find("diverged") != std::string::npos);
+    CHECK(msg.find("dt") != std::string::npos);
+  }
+  REQUIRE(thrown);
+  const auto& p = solver.particles();
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double r = std::sqrt(p.x[k] * p.x[k] + p.y[k] * p.y[k] + p.z[k] * p.z[k]);
+    REQUIRE(std::isfinite(r));
+    CHECK(std::abs(r - 1.0) < 1e-12);
+  }
+}
+
+TEST_CASE("bad options throw InvalidArgument naming the parameter") {
+  auto expect_param = [](SphOptions o, double U, const std::string& param) {
+    try {
+      SphSolver s({U, Flow::rest()}, o);
+      FAIL("no exception for " << param);
+    } catch (const InvalidArgument& e) {
+      CHECK(e.parameter() == param);
+      CHECK(std::string(e.what()).find(param) != std::string::npos);
+    }
+  };
+  SphOptions o;
+  o.N = 0;
+  expect_param(o, 1.0, "N");
+  o = SphOptions{};
+  o.H = 0.9;
+  expect_param(o, 1.0, "H");
+  o.H = 0.0;
+  expect_param(o, 1.0, "H");
+  o = SphOptions{};
+  o.dt = -1;
+  expect_param(o, 1.0, "dt");
+  o.dt = std::nan("");
+  expect_param(o, 1.0, "dt");
+  o = SphOptions{};
+  o.init = "nematic-w";
+  expect_param(o, 1.0, "init");
+  expect_param(SphOptions{}, std::nan(""), "U");
+  CHECK_THROWS_AS(parse_integrator_kind("rk5"), InvalidArgument);
+  Eigen::Matrix3d k = Eigen::Matrix3d::Identity();
+  CHECK_THROWS_AS(Flow(k, "custom"), InvalidArgument);
+}

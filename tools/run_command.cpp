@@ -1,0 +1,118 @@
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "core/errors.hpp"
+#include "core/exact_elongation.hpp"
+#include "tools/commands.hpp"
+#include "tools/run_output.hpp"
+#include "tools/solver_factory.hpp"
+
+namespace kinsph::cli {
+
+int run_command(int argc, char** argv) {
+  auto names = solver_option_names();
+  Options o(names, {"quiet"});
+  o.parse(argc, argv, 2);
+  const std::string method = o.choice("method", "sph", {"sph", "spectral", "bd"});
+  apply_defaults(o, method);
+
+  const bool quiet = o.flag("quiet");
+  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1, 1, 1024)));
+  const double t_end = o.real("t-end", 10, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
+  const double every = o.real("every", 0.1, 0.0, 1e9, true, false, "a finite number in (0, 1e9]");
+  const DoiModel model = make_model(o);
+
+  RunSummary summary;
+  summary.method = method;
+  summary.parameters = resolved_parameters(o);
+  std::unique_ptr<Solver> solver;
+  try {
+    solver = make_solver(o, model, method);
+  } catch (const InvalidArgument& e) {
+    throw UsageError{"option --" + e.parameter() + ": " + e.what()};
+  }
+  summary.N = o.given("N") || method != "spectral" ? static_cast<std::size_t>(o.integer("N", 0, 0, std::int64_t{1} << 31)) : 0;
+
+  ObserverList observers;
+  std::unique_ptr<CsvObserver> csv;
+  if (o.given("out")) {
+    csv = std::make_unique<CsvObserver>(o.text("out", ""));
+    observers.add(csv.get());
+  }
+  std::unique_ptr<ProgressBar> bar;
+  if (!quiet && isatty(STDERR_FILENO)) {
+    bar = std::make_unique<ProgressBar>(solver->time(), t_end);
+    observers.add(bar.get());
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  int status = 0;
+  try {
+    run_observed(*solver, t_end, every, observers);
+  } catch (const RuntimeFailure& e) {
+    summary.status = "failed";
+    summary.error = e.what();
+    status = 1;
+  }
+  bar.reset();
+  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.uu_final = solver->second_moment();
+  summary.S_final = scalar_order_parameter(summary.uu_final);
+  summary.steps = solver->steps();
+  summary.t_final = solver->time();
+
+  const bool elongation = o.text("flow", "") == "elongation";
+  double S_exact = 0;
+  if (elongation) {
+    S_exact = elongation_steady_state(model.U, o.real("Pe", 2, -1e6, 1e6, false, false, "")).S;
+    summary.extra["S_exact"] = S_exact;
+  }
+  if (o.given("summary")) write_summary_json(o.text("summary", ""), summary);
+  if (status != 0) {
+    std::cerr << "kinsph: error: " << summary.error << '\n';
+    return status;
+  }
+  if (!quiet) {
+    std::printf("%s  N=%zu  t=%g  steps=%llu  wall=%.3fs\n", method.c_str(), summary.N, summary.t_final,
+                static_cast<unsigned long long>(summary.steps), summary.wall_seconds);
+    if (elongation)
+      std::printf("S = %.6f   exact steady S = %.6f   difference %+.3f%%\n", summary.S_final, S_exact,
+                  100.0 * (summary.S_final - S_exact) / S_exact);
+    else
+      std::printf("S = %.6f\n", summary.S_final);
+  }
+  return 0;
+}
+
+int exact_command(int argc, char** argv) {
+  Options o({"U", "Pe", "profile", "points"}, {});
+  o.parse(argc, argv, 2);
+  const double U = o.real("U", 7.5, 0.0, 1e4, false, false, "a finite number in [0, 1e4]");
+  const double Pe = o.real("Pe", 2.0, -1e4, 1e4, false, false, "a finite number in [-1e4, 1e4]");
+  const auto states = elongation_steady_states(U, Pe);
+  std::printf("%.15f\n", states.front().S);
+  if (states.size() > 1) {
+    std::fprintf(stderr, "kinsph: %zu steady branches at U = %g, Pe = %g: S =", states.size(), U, Pe);
+    for (const auto& s : states) std::fprintf(stderr, " %.12f", s.S);
+    std::fprintf(stderr, " (first: the prolate branch printed above)\n");
+  }
+  if (o.given("profile")) {
+    const std::string path = o.text("profile", "");
+    const auto points = o.integer("points", 361, 2, 1000000);
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    if (!f) throw UsageError{"option --profile: cannot open '" + path + "' for writing"};
+    std::fprintf(f, "theta,psi\n");
+    for (std::int64_t k = 0; k < points; ++k) {
+      const double theta = 3.14159265358979323846 * static_cast<double>(k) / static_cast<double>(points - 1);
+      std::fprintf(f, "%.15g,%.15g\n", theta, states.front().density(theta));
+    }
+    std::fclose(f);
+  }
+  return 0;
+}
+
+}  // namespace kinsph::cli

@@ -1,0 +1,63 @@
+#pragma once
+// What `kinsph run` writes while a solver runs: the CSV of moments, a progress bar on a
+// terminal, and the JSON summary. Rows are flushed as they come so a run that fails loses nothing.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "core/solver.hpp"
+
+namespace kinsph::cli {
+
+/// t,S,uu_xx,uu_xy,uu_xz,uu_yy,uu_yz,uu_zz,n_x,n_y,n_z — one row per observation.
+class CsvObserver final : public Observer {
+ public:
+  explicit CsvObserver(const std::string& path);   // throws UsageError if the file cannot be opened
+  void observe(const Solver& solver) override;
+
+ private:
+  std::ofstream out_;
+  std::string path_;
+};
+
+/// A one-line progress bar on stderr, redrawn at each observation.
+class ProgressBar final : public Observer {
+ public:
+  ProgressBar(double t_start, double t_end);
+  ~ProgressBar() override;
+  void observe(const Solver& solver) override;
+
+ private:
+  double t_start_, t_end_;
+  std::chrono::steady_clock::time_point start_;
+  bool drawn_ = false;
+};
+
+/// Fans one observation out to several observers, and remembers the last ⟨uu⟩.
+class ObserverList final : public Observer {
+ public:
+  void add(Observer* o) { list_.push_back(o); }
+  void observe(const Solver& solver) override {
+    for (auto* o : list_) o->observe(solver);
+  }
+
+ private:
+  std::vector<Observer*> list_;
+};
+
+struct RunSummary {
+  std::string method, status = "ok", error;
+  double S_final = 0, wall_seconds = 0, t_final = 0;
+  Eigen::Matrix3d uu_final = Eigen::Matrix3d::Zero();
+  std::uint64_t steps = 0;
+  std::size_t N = 0;
+  std::map<std::string, std::string> parameters;   // every parameter used, as text
+  std::map<std::string, double> extra;             // e.g. S_exact
+};
+
+void write_summary_json(const std::string& path, const RunSummary& summary);
+std::string json_escape(const std::string& s);
+
+}  // namespace kinsph::cli
