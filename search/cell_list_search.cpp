@@ -22,13 +22,15 @@ constexpr int cell_coord(double v, double lo, double inv_edge, int n) noexcept {
 void CellListSearch::build(ParticleStore& store) {
   search_detail::validate_for_search(store);
   const std::size_t n = store.size();
-  const search_detail::WidthClasses wc = search_detail::classify_widths(store);
+  search_detail::classify_widths(store, classes_scratch_);
+  const search_detail::WidthClasses& wc = classes_scratch_;
   const Eigen::Matrix3d frame = search_detail::frame_with_third_axis(search_detail::particle_director(store));
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) frame_[static_cast<std::size_t>(3 * r + c)] = frame(r, c);
 
   // Folded frame coordinates: the representative of {u_j, −u_j} with a non-negative third one.
-  std::vector<std::array<double, 3>> p(n);
+  std::vector<std::array<double, 3>>& p = folded_;
+  p.resize(n);
   for (std::size_t j = 0; j < n; ++j) {
     const Eigen::Vector3d q = frame * Eigen::Vector3d(store.x[j], store.y[j], store.z[j]);
     const double s = q[2] < 0.0 ? -1.0 : 1.0;
@@ -57,8 +59,8 @@ void CellListSearch::build(ParticleStore& store) {
     if (members[k] == 0) continue;
     g.reach = wc.reach[k];
     g.lo = lo[k];
-    // Edge ≥ reach (with a margin for the division's rounding) bounds a window to 3 cells per axis.
-    double edge = g.reach * (1.0 + 1e-9);
+    // Edge ≥ reach/cells_per_reach (with a margin for rounding) bounds the cells a window meets.
+    double edge = g.reach * (1.0 + 1e-9) / cells_per_reach;
     const double cap = 8.0 * static_cast<double>(members[k]) + 64.0;
     for (;;) {
       double cells = 1.0;
@@ -74,7 +76,8 @@ void CellListSearch::build(ParticleStore& store) {
   for (int k = classes_; k < search_detail::max_width_classes; ++k) grid_[k] = Grid{};
 
   // Counting sort by (class, cell): count → exclusive scan → stable permute (deterministic).
-  std::vector<std::size_t> key(n);
+  std::vector<std::size_t>& key = key_;
+  key.resize(n);
   cell_start_.assign(total_cells + 1, 0);
   for (std::size_t j = 0; j < n; ++j) {
     const Grid& g = grid_[wc.class_of[j]];
@@ -88,12 +91,10 @@ void CellListSearch::build(ParticleStore& store) {
     ++cell_start_[key[j] + 1];
   }
   for (std::size_t c = 0; c < total_cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  std::vector<std::uint32_t> order(n);
-  {
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t j = 0; j < n; ++j) order[fill[key[j]]++] = static_cast<std::uint32_t>(j);
-  }
-  store.reorder(order);
+  order_.resize(n);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t j = 0; j < n; ++j) order_[fill_[key[j]]++] = static_cast<std::uint32_t>(j);
+  store.reorder(order_);
   n_ = n;
 }
 

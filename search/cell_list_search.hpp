@@ -27,6 +27,10 @@
 #include "search/neighbour_list.hpp"
 #include "search/width_classes.hpp"
 
+#ifndef KINSPH_CELLS_PER_REACH
+#define KINSPH_CELLS_PER_REACH 2
+#endif
+
 namespace kinsph {
 
 class CellListSearch {
@@ -62,7 +66,10 @@ class CellListSearch {
   std::size_t size() const noexcept { return n_; }
 
  private:
-  static constexpr int max_rows = 9;  // 3 × 3 rows along axis 0 per side (cell edge ≥ reach)
+  // Cell edge ≥ reach / cells_per_reach: a window [q − r, q + r] then meets at most
+  // 2·cells_per_reach + 1 cells per axis, so (2·cells_per_reach + 1)² rows along axis 0 per side.
+  static constexpr int cells_per_reach = KINSPH_CELLS_PER_REACH;
+  static constexpr int max_rows = (2 * cells_per_reach + 1) * (2 * cells_per_reach + 1);
 
   struct Range {
     std::size_t begin, end;
@@ -130,6 +137,11 @@ class CellListSearch {
   std::array<Grid, search_detail::max_width_classes> grid_{};
   std::vector<std::uint32_t> cell_start_;  // first slot of each cell, all grids; size cells + 1
   std::size_t n_ = 0;
+  // Build scratch kept between builds: a rebuild every step then touches no fresh pages.
+  search_detail::WidthClasses classes_scratch_;
+  std::vector<std::array<double, 3>> folded_;
+  std::vector<std::size_t> key_;
+  std::vector<std::uint32_t> order_, fill_;
 };
 
 }  // namespace kinsph

@@ -5,6 +5,7 @@
 // written only by the thread owning its query, at offsets fixed by a serial scan, so the list
 // is bitwise the same for any thread count.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -32,7 +33,8 @@ void collect_neighbours(const Search& search, const ParticleStore& store, Neighb
     search.for_each_candidate_range(ux, uy, uz, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t j = lo; j < hi; ++j) {
         const double d = unit_dot(ux, uy, uz, x[j], y[j], z[j]);
-        count += static_cast<std::uint64_t>(in_support(d, c[j]) || in_support(-d, c[j]));
+        // Real or ghost: in_support(d) || in_support(−d) is in_support(|d|), branch-free.
+        count += static_cast<std::uint64_t>(in_support(std::fabs(d), c[j]));
       }
     });
     offsets[i + 1] = count;

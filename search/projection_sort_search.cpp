@@ -22,15 +22,12 @@ void ProjectionSortSearch::set_axis(const Eigen::Vector3d& axis) {
 void ProjectionSortSearch::build(ParticleStore& store) {
   search_detail::validate_for_search(store);
   const std::size_t n = store.size();
-  const search_detail::WidthClasses wc = search_detail::classify_widths(store);
+  search_detail::classify_widths(store, classes_scratch_);
+  const search_detail::WidthClasses& wc = classes_scratch_;
   if (!fixed_axis_) axis_ = search_detail::particle_director(store);
 
-  struct Entry {
-    std::uint8_t cls;
-    double key;
-    std::uint32_t slot;
-  };
-  std::vector<Entry> entries(n);
+  std::vector<Entry>& entries = entries_;
+  entries.resize(n);
   for (std::size_t j = 0; j < n; ++j)
     entries[j] = {wc.class_of[j], axis_[0] * store.x[j] + axis_[1] * store.y[j] + axis_[2] * store.z[j],
                   static_cast<std::uint32_t>(j)};
@@ -42,7 +39,8 @@ void ProjectionSortSearch::build(ParticleStore& store) {
     return a.slot < b.slot;
   });
 
-  std::vector<std::uint32_t> order(n);
+  std::vector<std::uint32_t>& order = order_;
+  order.resize(n);
   key_.resize(n);
   classes_ = wc.count;
   reach_ = wc.reach;

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -70,6 +72,15 @@ class ProjectionSortSearch {
   std::array<double, search_detail::max_width_classes> reach_{};
   std::array<std::size_t, search_detail::max_width_classes + 1> class_begin_{};
   AlignedVector<double> key_;  // a·u_j in slot order; ascending within each class
+  // Build scratch kept between builds (no fresh pages on a rebuild every step).
+  struct Entry {
+    std::uint8_t cls;
+    double key;
+    std::uint32_t slot;
+  };
+  search_detail::WidthClasses classes_scratch_;
+  std::vector<Entry> entries_;
+  std::vector<std::uint32_t> order_;
 };
 
 }  // namespace kinsph

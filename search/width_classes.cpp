@@ -15,11 +15,12 @@ void validate_for_search(const ParticleStore& store) {
   }
 }
 
-WidthClasses classify_widths(const ParticleStore& store) {
-  WidthClasses wc;
+void classify_widths(const ParticleStore& store, WidthClasses& wc) {
   const std::size_t n = store.size();
+  wc.count = 0;
+  wc.reach.fill(0.0);
   wc.class_of.resize(n);
-  if (n == 0) return wc;
+  if (n == 0) return;
   double widest = 0.0;
   for (std::size_t j = 0; j < n; ++j) widest = std::max(widest, padded_chord_reach(store.cos_support[j]));
   for (std::size_t j = 0; j < n; ++j) {
@@ -33,7 +34,6 @@ WidthClasses classify_widths(const ParticleStore& store) {
     wc.reach[k] = std::max(wc.reach[k], r);
     wc.count = std::max(wc.count, k + 1);
   }
-  return wc;
 }
 
 }  // namespace kinsph::search_detail

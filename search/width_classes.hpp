@@ -30,6 +30,7 @@ struct WidthClasses {
   std::vector<std::uint8_t> class_of;             // per store slot
 };
 
-WidthClasses classify_widths(const ParticleStore& store);
+/// Fills `out`, reusing its class_of storage.
+void classify_widths(const ParticleStore& store, WidthClasses& out);
 
 }  // namespace kinsph::search_detail

@@ -193,3 +193,23 @@ TEST_CASE("bad input is rejected with InvalidArgument naming the parameter") {
     CHECK_THROWS_AS(search.neighbour_list(bigger), InvalidArgument);
   });
 }
+
+TEST_CASE("tiny widths on a spread state: the cell grid is capped at O(N) cells and stays exact") {
+  // 300 particles over the whole sphere with h = 1e-3: cells of the reach would number ~1e10;
+  // the cap (8 N_class + 64 per class) coarsens them instead.
+  ParticleStore s = uniform_random(300, 12);
+  s.set_uniform_width(1e-3);
+  for (std::size_t j = 0; j < 20; ++j) {  // a few exact near-duplicates so some pairs exist
+    s.x[j + 20] = s.x[j];
+    s.y[j + 20] = s.y[j];
+    s.z[j + 20] = s.z[j];
+  }
+  CHECK(lists_match_oracle<CellListSearch>(s));
+  CellListSearch cells;
+  ParticleStore t = s;
+  cells.build(t);
+  CHECK(cells.cell_count() <= 8 * s.size() + 64);
+  const NeighbourList list = cells.neighbour_list(t);
+  CAPTURE(list.pairs());
+  CHECK(list.pairs() >= 300 + 2 * 20);  // self pairs, each duplicate pair twice, and chance pairs
+}
