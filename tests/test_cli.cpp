@@ -154,3 +154,26 @@ TEST_CASE("kinsph exact prints the prolate steady S and writes the profile") {
   std::getline(in, header);
   CHECK(header == "theta,psi");
 }
+
+TEST_CASE("kinsph compare: the paper's Fig. 5 case is within 1% of the spectral oracle in S after t = 2") {
+  const std::string csv = kScratch + "/compare.csv";
+  const Result r = run("compare --from 2 --oracle-L 24 --out " + csv);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("S error") != std::string::npos);
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  REQUIRE(line.rfind("t,S,S_oracle,S_error,uu_error_F", 0) == 0);
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string item;
+    while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
+    if (v[0] < 2.0) continue;
+    ++rows;
+    INFO("t = " << v[0] << ": S = " << v[1] << ", oracle " << v[2]);
+    CHECK(std::abs(v[1] - v[2]) < 0.01 * v[2]);
+  }
+  CHECK(rows == 81);
+}

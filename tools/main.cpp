@@ -20,6 +20,8 @@ const char* kUsage =
     "             [--pilot fixed|previous]\n"
     "             [--L 24] [--perturb EPS] [--threads N] [--out run.csv] [--summary run.json] [--quiet]\n"
     "  kinsph exact --U 7.5 --Pe 2 [--profile psi.csv] [--points 361]\n"
+    "  kinsph compare [run options, --method sph|bd] [--oracle-L 32] [--oracle-tol 1e-10] [--from T]\n"
+    "                 [--out side-by-side.csv] [--summary errors.json]\n"
     "With no options, `kinsph run` runs the paper's Fig. 5 case and prints S beside the exact value.\n";
 }
 
@@ -28,11 +30,12 @@ int main(int argc, char** argv) {
   try {
     if (std::strcmp(cmd, "run") == 0) return kinsph::cli::run_command(argc, argv);
     if (std::strcmp(cmd, "exact") == 0) return kinsph::cli::exact_command(argc, argv);
+    if (std::strcmp(cmd, "compare") == 0) return kinsph::cli::compare_command(argc, argv);
     if (std::strcmp(cmd, "help") == 0 || std::strcmp(cmd, "--help") == 0 || std::strcmp(cmd, "-h") == 0) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    std::cerr << "kinsph: error: unknown command '" << cmd << "' (allowed: run, exact, help)\n";
+    std::cerr << "kinsph: error: unknown command '" << cmd << "' (allowed: run, exact, compare, help)\n";
     return 2;
   } catch (const kinsph::cli::UsageError& e) {
     std::cerr << "kinsph: error: " << e.message << '\n';

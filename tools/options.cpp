@@ -26,7 +26,7 @@ Options::Options(std::set<std::string> known, std::set<std::string> flags)
   known_.insert(flags_.begin(), flags_.end());
 }
 
-void Options::set(const std::string& name, const std::string& value, const std::string& source) {
+void Options::set_checked(const std::string& name, const std::string& value, const std::string& source) {
   if (!known_.count(name)) {
     std::string list;
     for (const auto& k : known_) list += (list.empty() ? "--" : ", --") + k;
@@ -61,7 +61,7 @@ void Options::parse(int argc, char** argv, int first) {
     }
   }
   if (config) read_toml(*config);
-  for (const auto& [name, value] : given) set(name, value, "command line");
+  for (const auto& [name, value] : given) set_checked(name, value, "command line");
   if (config) values_["config"] = *config;
 }
 
@@ -101,7 +101,7 @@ void Options::read_toml(const std::string& path) {
     } else {
       throw UsageError{"option " + name + " in " + quoted(path) + ": unsupported value type"};
     }
-    set(name, value, "config file " + path);
+    set_checked(name, value, "config file " + path);
   }
 }
 

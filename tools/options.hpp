@@ -41,11 +41,16 @@ class Options {
   std::int64_t integer(const std::string& name, std::int64_t fallback, std::int64_t lo, std::int64_t hi) const;
   /// Nine comma-separated finite numbers, row-major.
   std::vector<double> reals(const std::string& name, std::size_t count) const;
+  /// Override a value (as if given on the command line).
+  void set(const std::string& name, const std::string& value) {
+    values_[name] = value;
+    defaulted_.erase(name);
+  }
   /// name → value as given (for the run summary).
   const std::map<std::string, std::string>& values() const { return values_; }
 
  private:
-  void set(const std::string& name, const std::string& value, const std::string& source);
+  void set_checked(const std::string& name, const std::string& value, const std::string& source);
   std::set<std::string> known_, flags_, defaulted_;
   std::map<std::string, std::string> values_;
 };

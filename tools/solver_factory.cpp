@@ -75,7 +75,7 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
     s.tol = o.real("tol", 1e-10, 0.0, 1.0, true, false, "a number in (0, 1]");
     if (init == "fibonacci") throw UsageError{"option --init: value 'fibonacci' has no meaning for --method spectral (allowed: isotropic|nematic-x|nematic-y|nematic-z)"};
     s.init = init;
-    s.perturb = o.real("perturb", 0.0, -0.05, 0.05, false, false, "a number in [-0.05, 0.05]");
+    s.perturb = o.real("perturb", 0.0, -0.1, 0.1, false, false, "a number in [-0.1, 0.1]");
     return std::make_unique<SpectralSolver>(model, s);
   }
   BrownianOptions b;

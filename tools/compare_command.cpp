@@ -1,0 +1,128 @@
+// kinsph compare: one case run by a method (SPH or BD) and by the spectral oracle on the same
+// output times; prints the error in S and in ⟨uu⟩ over the trajectory and writes both side by side.
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "core/errors.hpp"
+#include "tools/commands.hpp"
+#include "tools/run_output.hpp"
+#include "tools/solver_factory.hpp"
+
+namespace kinsph::cli {
+
+namespace {
+
+class Recorder final : public Observer {
+ public:
+  void observe(const Solver& s) override {
+    t.push_back(s.time());
+    uu.push_back(s.second_moment());
+  }
+  std::vector<double> t;
+  std::vector<Eigen::Matrix3d> uu;
+};
+
+struct ErrorStats {
+  double max = 0, rms = 0, final = 0;
+};
+
+ErrorStats stats(const std::vector<double>& t, const std::vector<double>& e, double from) {
+  ErrorStats s;
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    if (t[k] < from - 1e-12) continue;
+    s.max = std::max(s.max, std::abs(e[k]));
+    sum += e[k] * e[k];
+    ++n;
+  }
+  s.rms = n ? std::sqrt(sum / n) : 0.0;
+  s.final = e.empty() ? 0.0 : std::abs(e.back());
+  return s;
+}
+
+}  // namespace
+
+int compare_command(int argc, char** argv) {
+  auto names = solver_option_names();
+  names.insert({"oracle-L", "oracle-tol", "from"});
+  names.erase("L");
+  Options o(names, {"quiet"});
+  o.parse(argc, argv, 2);
+  const std::string method = o.choice("method", "sph", {"sph", "bd"});
+  apply_defaults(o, method);
+  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1, 1, 1024)));
+  const double t_end = o.real("t-end", 10, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
+  const double every = o.real("every", 0.1, 0.0, 1e9, true, false, "a finite number in (0, 1e9]");
+  const double from = o.real("from", 0.0, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
+  const DoiModel model = make_model(o);
+
+  // The oracle: same model and start; isotropic means exactly 1/(4π), nematic-* the exact
+  // equilibrium (the particle methods sample the same distributions).
+  Options oracle_options = o;
+  oracle_options.set("L", o.text("oracle-L", "32"));
+  oracle_options.set("tol", o.text("oracle-tol", "1e-10"));
+  if (o.text("init", "isotropic") == "fibonacci") oracle_options.set("init", "isotropic");
+  std::unique_ptr<Solver> solver, oracle;
+  try {
+    solver = make_solver(o, model, method);
+    oracle = make_solver(oracle_options, model, "spectral");
+  } catch (const InvalidArgument& e) {
+    throw UsageError{"option --" + e.parameter() + ": " + e.what()};
+  }
+  Recorder a, b;
+  run_observed(*solver, t_end, every, a);
+  run_observed(*oracle, t_end, every, b);
+
+  std::vector<double> dS(a.t.size()), duu(a.t.size());
+  for (std::size_t k = 0; k < a.t.size(); ++k) {
+    dS[k] = scalar_order_parameter(a.uu[k]) - scalar_order_parameter(b.uu[k]);
+    duu[k] = (a.uu[k] - b.uu[k]).norm();
+  }
+  if (o.given("out")) {
+    std::ofstream out(o.text("out", ""));
+    if (!out) throw UsageError{"option --out: cannot open '" + o.text("out", "") + "' for writing"};
+    out.precision(15);
+    out << "t,S,S_oracle,S_error,uu_error_F";
+    for (const char* c : {"xx", "xy", "xz", "yy", "yz", "zz"}) out << ",uu_" << c;
+    for (const char* c : {"xx", "xy", "xz", "yy", "yz", "zz"}) out << ",uu_" << c << "_oracle";
+    out << '\n';
+    for (std::size_t k = 0; k < a.t.size(); ++k) {
+      out << a.t[k] << ',' << scalar_order_parameter(a.uu[k]) << ',' << scalar_order_parameter(b.uu[k]) << ',' << dS[k]
+          << ',' << duu[k];
+      for (const auto* m : {&a.uu[k], &b.uu[k]})
+        out << ',' << (*m)(0, 0) << ',' << (*m)(0, 1) << ',' << (*m)(0, 2) << ',' << (*m)(1, 1) << ',' << (*m)(1, 2)
+            << ',' << (*m)(2, 2);
+      out << '\n';
+    }
+  }
+  const ErrorStats eS = stats(a.t, dS, from), eU = stats(a.t, duu, from);
+  const double S_oracle_final = scalar_order_parameter(b.uu.back());
+  if (o.given("summary")) {
+    RunSummary s;
+    s.method = method + " vs spectral";
+    s.N = static_cast<std::size_t>(o.integer("N", 0, 0, std::int64_t{1} << 31));
+    s.steps = solver->steps();
+    s.t_final = solver->time();
+    s.uu_final = a.uu.back();
+    s.S_final = scalar_order_parameter(a.uu.back());
+    s.parameters = resolved_parameters(o);
+    s.extra = {{"S_oracle_final", S_oracle_final}, {"S_error_max", eS.max},   {"S_error_rms", eS.rms},
+               {"S_error_final", eS.final},         {"uu_error_max", eU.max}, {"uu_error_rms", eU.rms},
+               {"uu_error_final", eU.final},        {"from", from}};
+    write_summary_json(o.text("summary", ""), s);
+  }
+  if (!o.flag("quiet")) {
+    std::printf("%s vs spectral oracle (L = %s), t in [%g, %g]:\n", method.c_str(), o.text("oracle-L", "32").c_str(),
+                from, t_end);
+    std::printf("  S error        max %.3e  rms %.3e  final %.3e  (final S %.6f vs %.6f)\n", eS.max, eS.rms, eS.final,
+                scalar_order_parameter(a.uu.back()), S_oracle_final);
+    std::printf("  <uu> error (F) max %.3e  rms %.3e  final %.3e\n", eU.max, eU.rms, eU.final);
+  }
+  return 0;
+}
+
+}  // namespace kinsph::cli
