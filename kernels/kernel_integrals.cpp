@@ -156,6 +156,8 @@ double wendland_average(const double (&f)[N], double s2) {
   return sum / wendland_power_moment(1);
 }
 
+double wendland_normalisation(double s2) { return two_pi * s2 * wendland_power_moment(1); }
+
 KernelMoments wendland_moments(double h) {
   const double s = std::sin(h), s2 = s * s;
   // f(cosθ) as polynomials in y, cosθ = 1 − y/2, sin²θ = y − y²/4.
@@ -166,7 +168,7 @@ KernelMoments wendland_moments(double h) {
   constexpr double b[] = {0.0, 0.5, -0.75, 5.0 / 16, -5.0 / 128};
   constexpr double c[] = {0.0, 0.0, 0.125, -0.0625, 1.0 / 128};
   KernelMoments m{};
-  m.normalisation = two_pi * s2 * wendland_power_moment(1);
+  m.normalisation = wendland_normalisation(s2);
   m.alpha = wendland_average(cos2, s2);
   m.beta = 0.5 * wendland_average(sin2, s2);
   m.mu4 = wendland_average(cos4, s2);
@@ -195,7 +197,10 @@ KernelMoments kernel_moments(KernelKind kind, double h) {
 
 double kernel_normalisation(KernelKind kind, double h) {
   check_width(h);
-  if (kind == KernelKind::wendland) return two_pi * std::sin(h) * std::sin(h) * wendland_power_moment(1);
+  if (kind == KernelKind::wendland) {
+    const double s = std::sin(h);
+    return wendland_normalisation(s * s);
+  }
   return two_pi * polar_integral(kind, weight_one, h);
 }
 
