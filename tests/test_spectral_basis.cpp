@@ -161,3 +161,39 @@ TEST_CASE("banded LU with pivoting solves like Eigen's dense LU") {
     CHECK((x - ref).norm() <= 1e-9 * ref.norm());
   }
 }
+
+TEST_CASE("banded LU with a profile (variable row and column extents) solves like dense LU") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  std::uniform_int_distribution<int> extent(0, 9);
+  const int n = 120, kl = 9, ku = 9;
+  BandedLU lu(n, kl, ku);
+  std::vector<int> row_end(n), col_end(n);
+  for (int i = 0; i < n; ++i) {
+    row_end[static_cast<std::size_t>(i)] = std::min(n - 1, i + extent(rng));
+    col_end[static_cast<std::size_t>(i)] = std::min(n - 1, i + extent(rng));
+  }
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - kl); j <= std::min(n - 1, i + ku); ++j) {
+      const bool inside = (j >= i) ? j <= row_end[static_cast<std::size_t>(i)] : i <= col_end[static_cast<std::size_t>(j)];
+      if (!inside) continue;
+      A(i, j) = (i == j) ? 1e-3 * uni(rng) : uni(rng);  // tiny diagonal: pivoting is forced
+      lu(i, j) = A(i, j);
+    }
+  lu.set_profile(row_end, col_end);
+  REQUIRE(lu.factorize());
+  Eigen::VectorXd b = Eigen::VectorXd::Random(n), x = b;
+  lu.solve_in_place(x.data());
+  CHECK((A * x - b).norm() <= 1e-12 * A.norm() * x.norm());
+  CHECK((x - A.partialPivLu().solve(b)).norm() <= 1e-9 * x.norm());
+  // A second factorisation of new values reuses the structural profile, not the filled one.
+  lu.set_zero();
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - kl); j <= std::min(n - 1, i + ku); ++j)
+      if (A(i, j) != 0.0) lu(i, j) = A(i, j) * 2.0;
+  REQUIRE(lu.factorize());
+  Eigen::VectorXd y = b;
+  lu.solve_in_place(y.data());
+  CHECK((2.0 * A * y - b).norm() <= 1e-12 * 2.0 * A.norm() * y.norm());
+}

@@ -16,6 +16,11 @@ class BandedLU {
   int lower() const noexcept { return kl_; }
   int upper() const noexcept { return ku_; }
 
+  /// Optional structure inside the band: row i holds no entry right of column row_end[i] and
+  /// column j none below row col_end[j] (i ≤ row_end[i] ≤ i + ku, j ≤ col_end[j] ≤ j + kl).
+  /// Elimination then skips what stays zero (fill is tracked), which halves the work for the
+  /// spectral step matrices whose coupling width shrinks with |m|. Default: the full band.
+  void set_profile(std::vector<int> row_end, std::vector<int> col_end);
   void set_zero();
   /// Entry (i, j) of the matrix before factorisation; requires −kl ≤ j − i ≤ ku.
   double& operator()(int i, int j) { return band_[static_cast<std::size_t>(i) * width_ + (j - i + kl_)]; }
@@ -31,7 +36,8 @@ class BandedLU {
   std::vector<double> band_;
   std::vector<double> multipliers_;  // column k's multipliers, contiguous: [k * kl + (r − k − 1)]
   std::vector<int> pivot_;
-  std::vector<int> row_end_;  // last column that can be nonzero in each row (grows only by pivoting)
+  std::vector<int> base_row_end_, base_col_end_;  // structural profile before elimination
+  std::vector<int> row_end_, col_end_;            // profile with fill, during and after factorize()
 };
 
 }  // namespace kinsph::spectral

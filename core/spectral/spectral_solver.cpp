@@ -80,6 +80,17 @@ SpectralSolver::SpectralSolver(DoiModel model, SpectralOptions options)
       kl = std::max(kl, -d);
     }
   lu_ = spectral::BandedLU(n_, kl, ku);
+  std::vector<int> row_end(static_cast<size_t>(n_)), col_end(static_cast<size_t>(n_));
+  std::iota(row_end.begin(), row_end.end(), 0);
+  std::iota(col_end.begin(), col_end.end(), 0);
+  for (int i = 0; i < n_; ++i)
+    for (int e = op_.row_start[static_cast<size_t>(i)]; e < op_.row_start[static_cast<size_t>(i + 1)]; ++e) {
+      const int r = band_position_[static_cast<size_t>(i)];
+      const int c = band_position_[static_cast<size_t>(op_.col[static_cast<size_t>(e)])];
+      row_end[static_cast<size_t>(r)] = std::max(row_end[static_cast<size_t>(r)], c);
+      col_end[static_cast<size_t>(c)] = std::max(col_end[static_cast<size_t>(c)], r);
+    }
+  lu_.set_profile(std::move(row_end), std::move(col_end));
 
   const size_t nnz = op_.col.size();
   low_rank_ = model_.U != 0.0;
