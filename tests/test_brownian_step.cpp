@@ -10,11 +10,13 @@
 #include <map>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "core/bd/block_update.hpp"
 #include "core/bd/inverse_sqrt.hpp"
 #include "core/bd/matrix_exponential.hpp"
 #include "core/bd/rod_step.hpp"
+#include "core/bd/step_coefficients.hpp"
 #include "core/errors.hpp"
 
 using namespace kinsph;
@@ -58,6 +60,35 @@ TEST_CASE("matrix_exponential: rotations (Rodrigues), diagonal matrices, inverse
   Eigen::Matrix3d bad = X;
   bad(1, 2) = std::nan("");
   CHECK_THROWS_AS(matrix_exponential(bad), InvalidArgument);
+}
+
+TEST_CASE("advance_block is step_rod applied to every rod with its Philox word, bit for bit") {
+  const Eigen::Matrix3d A = (Eigen::Matrix3d() << 1.0, 2.0, 0.5, -0.3, -2.0, 0.1, 0.4, 0.2, 1.0).finished();
+  const StepCoefficients c = step_coefficients(A, 0.01);
+  const std::size_t n = 1000;  // a partial block
+  std::vector<double> x(n), y(n), z(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d u = Eigen::Vector3d(std::sin(1.0 * i), std::cos(3.0 * i), 0.3).normalized();
+    x[i] = u.x();
+    y[i] = u.y();
+    z[i] = u.z();
+  }
+  std::vector<double> bx = x, by = y, bz = z;
+  const BlockMoments sums = advance_block(c, 42, 7, 3, bx.data(), by.data(), bz.data(), n);
+  std::array<std::uint32_t, rods_per_block> words{};
+  block_random_words(42, 7, 3, words.data());
+  double szz = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t w = words[i];
+    step_rod(c, x[i], y[i], z[i], four_point_increment(w, 0, c.xi_large, c.xi_small),
+             four_point_increment(w, 1, c.xi_large, c.xi_small), four_point_increment(w, 2, c.xi_large, c.xi_small));
+    CHECK(x[i] == bx[i]);
+    CHECK(y[i] == by[i]);
+    CHECK(z[i] == bz[i]);
+    szz += z[i] * z[i];
+  }
+  // The block sum is the same sum in another (vectorised) order: rounding ≤ n·1.1e-16.
+  CHECK(sums[5] == doctest::Approx(szz).epsilon(1e-13));
 }
 
 namespace {

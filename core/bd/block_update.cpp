@@ -32,17 +32,26 @@ void block_random_words(std::uint64_t seed, std::uint64_t step, std::uint64_t bl
 
 BlockMoments advance_block(const StepCoefficients& c, std::uint64_t seed, std::uint64_t step,
                            std::uint64_t block, double* x, double* y, double* z, std::size_t n) noexcept {
+  // Block-local buffers (28 KiB, L1-resident): the random words, then the intermediate u.
   alignas(64) std::uint32_t words[rods_per_block];
+  alignas(64) double ux[rods_per_block], uy[rods_per_block], uz[rods_per_block];
   block_random_words(seed, step, block, words);
+  const double* m = c.m;
+#pragma omp simd
+  for (std::size_t i = 0; i < n; ++i) first_drift(m, x[i], y[i], z[i], ux[i], uy[i], uz[i]);
   const double large = c.xi_large;
   const double small = c.xi_small;
+#pragma omp simd
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t w = words[i];
+    diffusive_move(ux[i], uy[i], uz[i], four_point_increment(w, 0, large, small),
+                   four_point_increment(w, 1, large, small), four_point_increment(w, 2, large, small));
+  }
   double sxx = 0.0, sxy = 0.0, sxz = 0.0, syy = 0.0, syz = 0.0, szz = 0.0;
 #pragma omp simd reduction(+ : sxx, sxy, sxz, syy, syz, szz)
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t w = words[i];
-    double xi = x[i], yi = y[i], zi = z[i];
-    step_rod(c, xi, yi, zi, four_point_increment(w, 0, large, small), four_point_increment(w, 1, large, small),
-             four_point_increment(w, 2, large, small));
+    double xi, yi, zi;
+    second_drift(m, ux[i], uy[i], uz[i], xi, yi, zi);
     x[i] = xi;
     y[i] = yi;
     z[i] = zi;

@@ -1,7 +1,7 @@
 #pragma once
 // The hot loop of Brownian dynamics: advance one fixed block of rods by one step and return
-// the block's share of Σ uu of the new positions, in the same pass (so a step streams the rods
-// once). Blocks have a fixed size independent of the thread count and their sums are added in
+// the block's share of Σ uu of the new positions, accumulated as they are written (so a step
+// streams the rods from memory once: the block's intermediate stages stay in L1). Blocks have a fixed size independent of the thread count and their sums are added in
 // block order by the caller: the mean field, hence the whole run, is the same for any number of
 // threads.
 #include <array>

@@ -5,7 +5,7 @@
 
 #include "core/bd/block_update.hpp"
 #include "core/bd/initial_rods.hpp"
-#include "core/bd/rod_step.hpp"
+#include "core/bd/step_coefficients.hpp"
 #include "core/bd/rod_density.hpp"
 #include "core/bd/rod_moments.hpp"
 #include "core/errors.hpp"

@@ -31,7 +31,6 @@
 //
 // The second normalisation of the move is skipped: the second drift half step divides by its
 // own norm and M(w/|w|)/|M(w/|w|)| = M w/|M w|. So each rod costs two 1/√ per step.
-#include <Eigen/Dense>
 #include <cstdint>
 
 #include "core/bd/inverse_sqrt.hpp"
@@ -51,55 +50,67 @@ struct StepCoefficients {
   double xi_small;   // σ·b
 };
 
-/// The coefficients of a step of length h > 0 with the frozen drift matrix A (= κ + 3U S):
-/// M = exp((h/2)A), σ = √(2 h_eff) with h_eff = h/(1 + h/3) = h − h²/3 + O(h³) (positive for
-/// every h, unlike the truncated series).
-StepCoefficients step_coefficients(const Eigen::Matrix3d& A, double h);
-
 /// The j-th (0..2) scaled four-point variable σξ_j held in bits 3j..3j+2 of a random word:
 /// bit 3j is the sign, bits 3j+1..3j+2 both zero (probability 1/4) select the large value.
 /// Arithmetic only (no branch, no table), so a loop over rods vectorises.
 inline double four_point_increment(std::uint32_t word, int j, double large, double small) noexcept {
   const int shift = 3 * j;
-  const std::uint32_t sign_bit = (word >> shift) & 1u;
-  // (b − 1) >> 31 is 1 exactly when the two bits b are 00: a compare-free test, which SSE2 can
-  // vectorise where a bool-to-double conversion would leave the loop scalar.
-  const std::uint32_t large_bit = (((word >> (shift + 1)) & 3u) - 1u) >> 31;
-  const double negative = static_cast<double>(static_cast<std::int32_t>(sign_bit));
-  const double is_large = static_cast<double>(static_cast<std::int32_t>(large_bit));
-  return (small + (large - small) * is_large) * (1.0 - 2.0 * negative);
+  // sign = ±1 and sign·[large] ∈ {−1, 0, 1} as integers (4 lanes per SSE2 register), then
+  // ξ = small·sign + (large − small)·sign·[large]: two conversions and three flops.
+  const auto sign = static_cast<std::int32_t>(1u - 2u * ((word >> shift) & 1u));
+  // (b − 1) >> 31 is 1 exactly when the two bits b are 00 (probability 1/4), without a compare.
+  const auto is_large = static_cast<std::int32_t>((((word >> (shift + 1)) & 3u) - 1u) >> 31);
+  const std::int32_t signed_large = sign & -is_large;
+  return small * static_cast<double>(sign) + (large - small) * static_cast<double>(signed_large);
 }
 
-/// Advance one unit rod (x, y, z) by one step, given its scaled increments σξ. The result is a
-/// unit vector to rounding.
-inline void step_rod(const StepCoefficients& c, double& x, double& y, double& z, double sx, double sy,
-                     double sz) noexcept {
-  const double* m = c.m;
-  // First drift half step.
-  double ux = m[0] * x + m[1] * y + m[2] * z;
-  double uy = m[3] * x + m[4] * y + m[5] * z;
-  double uz = m[6] * x + m[7] * y + m[8] * z;
-  const double inv1 = inverse_sqrt(ux * ux + uy * uy + uz * uz);
-  ux *= inv1;
-  uy *= inv1;
-  uz *= inv1;
-  // Diffusion: tangent t = σ(ξ − (ξ·u)u), move along it by the angle atan(g|t|) ≈ |t|.
+// The step in three stages, so that the block loop can run each as its own vectorised pass
+// over the block (fewer live registers: +25% with SSE2's 16) while step_rod composes the very
+// same arithmetic for a single rod.
+
+/// First drift half step: u ← M u/|M u|.
+inline void first_drift(const double* m, double x, double y, double z, double& ux, double& uy, double& uz) noexcept {
+  ux = m[0] * x + m[1] * y + m[2] * z;
+  uy = m[3] * x + m[4] * y + m[5] * z;
+  uz = m[6] * x + m[7] * y + m[8] * z;
+  const double inv = inverse_sqrt(ux * ux + uy * uy + uz * uz);
+  ux *= inv;
+  uy *= inv;
+  uz *= inv;
+}
+
+/// Diffusive move of the unit u by the scaled increments σξ: t = σ(ξ − (ξ·u)u), w = u + g t with
+/// g = 1 + |t|²/3 (left unnormalised: second_drift normalises).
+inline void diffusive_move(double& ux, double& uy, double& uz, double sx, double sy, double sz) noexcept {
   const double d = sx * ux + sy * uy + sz * uz;
   const double tx = sx - d * ux;
   const double ty = sy - d * uy;
   const double tz = sz - d * uz;
   const double g = 1.0 + (tx * tx + ty * ty + tz * tz) * (1.0 / 3.0);
-  const double wx = ux + g * tx;
-  const double wy = uy + g * ty;
-  const double wz = uz + g * tz;
-  // Second drift half step, whose normalisation also normalises the diffusive move.
+  ux += g * tx;
+  uy += g * ty;
+  uz += g * tz;
+}
+
+/// Second drift half step, whose normalisation also normalises the diffusive move.
+inline void second_drift(const double* m, double wx, double wy, double wz, double& x, double& y, double& z) noexcept {
   const double px = m[0] * wx + m[1] * wy + m[2] * wz;
   const double py = m[3] * wx + m[4] * wy + m[5] * wz;
   const double pz = m[6] * wx + m[7] * wy + m[8] * wz;
-  const double inv2 = inverse_sqrt(px * px + py * py + pz * pz);
-  x = px * inv2;
-  y = py * inv2;
-  z = pz * inv2;
+  const double inv = inverse_sqrt(px * px + py * py + pz * pz);
+  x = px * inv;
+  y = py * inv;
+  z = pz * inv;
+}
+
+/// Advance one unit rod (x, y, z) by one step, given its scaled increments σξ. The result is a
+/// unit vector to rounding, and bitwise what advance_block computes for the same rod.
+inline void step_rod(const StepCoefficients& c, double& x, double& y, double& z, double sx, double sy,
+                     double sz) noexcept {
+  double ux, uy, uz;
+  first_drift(c.m, x, y, z, ux, uy, uz);
+  diffusive_move(ux, uy, uz, sx, sy, sz);
+  second_drift(c.m, ux, uy, uz, x, y, z);
 }
 
 }  // namespace kinsph::bd

@@ -1,4 +1,4 @@
-#include "core/bd/rod_step.hpp"
+#include "core/bd/step_coefficients.hpp"
 
 #include <cmath>
 
