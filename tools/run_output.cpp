@@ -7,9 +7,12 @@
 
 namespace kinsph::cli {
 
-CsvObserver::CsvObserver(const std::string& path) : out_(path), path_(path) {
+CsvObserver::CsvObserver(const std::string& path) : CsvObserver(path, false) {}
+
+CsvObserver::CsvObserver(const std::string& path, bool append)
+    : out_(path, append ? std::ios::app : std::ios::trunc), path_(path) {
   if (!out_) throw UsageError{"option --out: cannot open '" + path + "' for writing"};
-  out_ << "t,S,uu_xx,uu_xy,uu_xz,uu_yy,uu_yz,uu_zz,n_x,n_y,n_z\n";
+  if (!append) out_ << "t,S,uu_xx,uu_xy,uu_xz,uu_yy,uu_yz,uu_zz,n_x,n_y,n_z\n";
   out_.precision(15);
 }
 

@@ -15,6 +15,8 @@ namespace kinsph::cli {
 class CsvObserver final : public Observer {
  public:
   explicit CsvObserver(const std::string& path);   // throws UsageError if the file cannot be opened
+  /// append: add rows to an existing file (no header), as a restarted run does.
+  CsvObserver(const std::string& path, bool append);
   void observe(const Solver& solver) override;
 
  private:
