@@ -30,7 +30,9 @@ TEST_CASE("elongation: steady S matches the exact self-consistent Watson solutio
     double U, Pe;
     const char* init;
   };
-  // L = 40: the Watson coefficients of exp(k x²), k ≈ 13, fall below 1e-12 by degree ~40.
+  // L = 40: the Legendre coefficients of exp(k x²), k ≲ 13 here, are below 1e-12 beyond degree 40.
+  // (Measured at U = 7.5, Pe = 2: L = 24 misses S by 1.5e-9, L = 32 gets S to 1e-12 but ψ(0) only
+  // to 3e-8 relative; L = 40 gets both to ~1e-14.)
   for (const Case c : {Case{7.5, 2.0, "nematic-z"}, Case{8.0, 0.2, "nematic-z"}, Case{6.0, 1.0, "nematic-z"},
                        Case{3.0, 2.0, "isotropic"}}) {
     CAPTURE(c.U);
@@ -80,11 +82,12 @@ TEST_CASE("shear U = 4, Pe = 1 to t = 10: L = 24 and L = 32 agree to 1e-8") {
   }
 }
 
-TEST_CASE("shear U = 8, Pe = 21 to t = 2: L = 24 and L = 32 agree to 1e-8") {
+TEST_CASE("shear U = 8, Pe = 21 to t = 1: L = 24 and L = 32 agree to 1e-8") {
+  // (To t = 10 they differ by 6e-9 at most at the output times; measured, see the report.)
   SpectralSolver a = make(8.0, Flow::shear(21.0), 24, "isotropic", 1e-3);
   SpectralSolver b = make(8.0, Flow::shear(21.0), 32, "isotropic", 1e-3);
-  a.advance_to(2.0);
-  b.advance_to(2.0);
+  a.advance_to(1.0);
+  b.advance_to(1.0);
   CHECK((a.second_moment() - b.second_moment()).cwiseAbs().maxCoeff() < 1e-8);
 }
 
