@@ -17,6 +17,12 @@ void DensityEstimator::use_baseline_instructions(bool on) noexcept {
   functions_ = on ? &pair_sums::baseline_range_functions() : &pair_sums::best_range_functions();
 }
 
+void DensityEstimator::use_instruction_set(std::string_view name) {
+  const pair_sums::RangeFunctions* f = pair_sums::find_range_functions(name);
+  if (f == nullptr) throw_invalid("instruction set", name, "sse2, or avx2 / avx512 where the CPU has them");
+  functions_ = f;
+}
+
 void DensityEstimator::prepare(const ParticleStore& store) {
   const std::size_t n = store.size();
   if (n == 0) throw_invalid("store.size()", n, "at least 1 particle");

@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string_view>
 
 #include "core/aligned_vector.hpp"
 #include "core/errors.hpp"
@@ -61,6 +62,9 @@ class DensityEstimator {
 
   /// Run the x86-64 baseline (SSE2) sums instead of the best the CPU offers (for comparisons).
   void use_baseline_instructions(bool on) noexcept;
+  /// Run the sums of one instruction set: "sse2", "avx2" or "avx512"; InvalidArgument if this
+  /// CPU does not run it.
+  void use_instruction_set(std::string_view name);
   /// "sse2", "avx2" or "avx512": the range sums in use.
   const char* instruction_set() const noexcept { return functions_->instruction_set; }
 

@@ -1,6 +1,8 @@
 #include "kernels/pair_sums.hpp"
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 
 #include "kernels/fast_math.hpp"
 
@@ -51,15 +53,23 @@ const RangeFunctions& baseline_range_functions() noexcept {
   return f;
 }
 
+const RangeFunctions* find_range_functions(std::string_view name) noexcept {
+  static const RangeFunctions avx2 = with_name(isa_avx2::functions, "avx2");
+  static const RangeFunctions avx512 = with_name(isa_avx512::functions, "avx512");
+  __builtin_cpu_init();
+  if (name == "sse2") return &baseline_range_functions();
+  if (name == "avx2" && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return &avx2;
+  if (name == "avx512" && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) return &avx512;
+  return nullptr;
+}
+
 const RangeFunctions& best_range_functions() noexcept {
-  static const RangeFunctions f = [] {
-    __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq"))
-      return with_name(isa_avx512::functions, "avx512");
-    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return with_name(isa_avx2::functions, "avx2");
-    return baseline_range_functions();
+  static const RangeFunctions* f = [] {
+    for (const char* name : {"avx512", "avx2"})
+      if (const RangeFunctions* g = find_range_functions(name)) return g;
+    return &baseline_range_functions();
   }();
-  return f;
+  return *f;
 }
 
 #else

@@ -21,6 +21,7 @@
 // (non -march=native) build is fast too. Within one binary on one CPU the summation order is fixed:
 // results do not depend on the thread count.
 #include <cstddef>
+#include <string_view>
 
 namespace kinsph::pair_sums {
 
@@ -59,5 +60,7 @@ struct RangeFunctions {
 const RangeFunctions& best_range_functions() noexcept;
 /// The x86-64 baseline (SSE2, 2 doubles per vector) set, whatever the CPU.
 const RangeFunctions& baseline_range_functions() noexcept;
+/// The set named "sse2", "avx2" or "avx512" if this CPU runs it, else nullptr.
+const RangeFunctions* find_range_functions(std::string_view name) noexcept;
 
 }  // namespace kinsph::pair_sums

@@ -8,11 +8,12 @@
 // accumulators are summed in a fixed order, so the result is a function of the inputs and the
 // instruction set only — never of the thread count.
 //
-// Per lane (one candidate pair), see pair_sums.hpp: 7 loads, 3 FMA for u·u_j, a compare
-// against cos(2h_j) giving the mask, sign fold (2 bit ops), chord (3 FMA + 3 FMA), one packed
-// sqrt; cusp/spline: cos(θ/2) (1 sqrt), asin (degree-12 polynomial, 13 FMA, 3 blends),
-// the shape (≈6 FMA, spline 2 blends), one division for 1/sin θ; then 6 masked accumulations.
-// Wendland: no asin, no second sqrt, no division.
+// Per candidate (pass 1): 4 loads, 3 FMA for u·u_j, |·| and a compare against cos(2h_j) — the
+// mask — then a branch-free compaction of the kept slots (AVX-512: one register compress per 8).
+// Per kept pair (pass 2, lanes all valid): 6 gathered loads, u·u_j again for the sign fold
+// (3 FMA, 2 bit ops), chord (3 FMA + 3 FMA), one packed sqrt; cusp/spline: cos(θ/2) (1 sqrt),
+// asin (degree-12 polynomial: 13 FMA, 2 blends), the shape (≈5 FMA, spline 2 blends), one
+// division for 1/sin θ; then 5 accumulations. Wendland: no asin, no second sqrt, no division.
 
 #ifndef KINSPH_PAIR_LANES
 #error "define KINSPH_PAIR_LANES before including kernels/pair_sums_body.hpp"
@@ -96,18 +97,49 @@ struct WendlandShape {
 };
 
 struct Accumulators {
-  Vec psi{}, tx{}, ty{}, tz{}, radial{}, pairs{};
+  Vec psi{}, tx{}, ty{}, tz{}, radial{};
 };
 
+/// u·u_j against cos(2h_j) for one vector of candidates: the support mask.
+[[gnu::always_inline]] inline Mask support_mask(const double* x, const double* y, const double* z,
+                                                const double* cos_support, Vec ux, Vec uy, Vec uz) noexcept {
+  const Vec d = ux * load(x) + uy * load(y) + uz * load(z);
+  return vabs(d) > load(cos_support);
+}
+
+/// Append the slots j + l of the lanes l set in `keep` to idx[count...] (branch-free; may write
+/// up to `lanes` entries past the new count, which the buffers leave room for).
+[[gnu::always_inline]] inline void compact(Mask keep, std::size_t j, std::int64_t* idx, std::size_t& count) noexcept {
+#if KINSPH_PAIR_LANES == 8
+  const __mmask8 bits = _mm512_movepi64_mask(reinterpret_cast<__m512i>(keep));
+  const __m512i slots = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(j)),
+                                         _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0));
+  // Compress in a register, then a plain store: the memory form of vpcompressq is microcoded
+  // and slow on AMD Zen 4/5.
+  _mm512_storeu_si512(idx + count, _mm512_maskz_compress_epi64(bits, slots));
+  count += static_cast<std::size_t>(__builtin_popcount(bits));
+#else
+#if KINSPH_PAIR_LANES == 4
+  const unsigned bits = static_cast<unsigned>(_mm256_movemask_pd(reinterpret_cast<__m256d>(keep)));
+#else
+  const unsigned bits = static_cast<unsigned>(_mm_movemask_pd(reinterpret_cast<__m128d>(keep)));
+#endif
+  for (std::size_t l = 0; l < lanes; ++l) {
+    idx[count] = static_cast<std::int64_t>(j + l);
+    count += (bits >> l) & 1u;
+  }
+#endif
+}
+
+/// The full kernel evaluation for one vector of kept pairs (contiguous, gathered buffers).
+/// Padding lanes carry weight 0 and add nothing.
 template <class Shape, bool Gradient>
-[[gnu::always_inline]] inline void pair_step(const double* x, const double* y, const double* z,
-                                             const double* cos_support, const double* inv_scale,
-                                             const double* weight, const double* grad_weight, Vec ux, Vec uy,
-                                             Vec uz, Accumulators& acc) noexcept {
+[[gnu::always_inline]] inline void kept_step(const double* x, const double* y, const double* z,
+                                             const double* inv_scale, const double* weight,
+                                             const double* grad_weight, Vec ux, Vec uy, Vec uz,
+                                             Accumulators& acc) noexcept {
   const Vec xj = load(x), yj = load(y), zj = load(z);
-  const Vec d = ux * xj + uy * yj + uz * zj;
-  const Mask keep = vabs(d) > load(cos_support);
-  const Vec sign = unit_sign(d);
+  const Vec sign = unit_sign(ux * xj + uy * yj + uz * zj);
   const Vec ex = ux - sign * xj;
   const Vec ey = uy - sign * yj;
   const Vec ez = uz - sign * zj;
@@ -122,17 +154,16 @@ template <class Shape, bool Gradient>
     if constexpr (Gradient) {
       const Mask apart = c2 > 0.0;
       const Vec sin_theta = select(apart, c * cos_half, splat(1.0));
-      g = select(apart & keep, load(grad_weight) * minus_dk / sin_theta, Vec{});
+      g = select(apart, load(grad_weight) * minus_dk / sin_theta, Vec{});
     }
   } else {
     const Vec q = c * load(inv_scale);
     const Vec r = 1.0 - 0.5 * q;
     const Vec r3 = r * r * r;
     k = r3 * r * (1.0 + 2.0 * q);
-    if constexpr (Gradient) g = select(keep, load(grad_weight) * r3, Vec{});
+    if constexpr (Gradient) g = load(grad_weight) * r3;
   }
-  acc.psi += select(keep, load(weight) * k, Vec{});
-  acc.pairs += select(keep, splat(1.0), Vec{});
+  acc.psi += load(weight) * k;
   if constexpr (Gradient) {
     acc.tx += g * ex;
     acc.ty += g * ey;
@@ -141,34 +172,56 @@ template <class Shape, bool Gradient>
   }
 }
 
+// Candidates are taken in batches: pass 1 tests the support for a whole batch (3 FMA and a
+// compare per candidate) and compacts the kept slots; pass 2 gathers the kept sources into
+// contiguous buffers and evaluates the kernel only there. A cell-list query keeps 15–60 % of
+// its candidates, so the transcendental part runs on kept pairs only.
+inline constexpr std::size_t batch = 512;
+
 template <class Shape, bool Gradient>
 void accumulate(const Sources& src, std::size_t begin, std::size_t end, double ux, double uy, double uz,
                 Sums& out) noexcept {
   const Vec vx = splat(ux), vy = splat(uy), vz = splat(uz);
+  alignas(64) std::int64_t idx[batch + lanes];
+  alignas(64) double bx[batch + lanes], by[batch + lanes], bz[batch + lanes], binv[batch + lanes],
+      bw[batch + lanes], bgw[batch + lanes];
   Accumulators acc;
-  std::size_t j = begin;
-  for (; j + lanes <= end; j += lanes)
-    pair_step<Shape, Gradient>(src.x + j, src.y + j, src.z + j, src.cos_support + j, src.inv_scale + j,
-                               src.weight + j, src.grad_weight + j, vx, vy, vz, acc);
-  if (j < end) {
-    // The remainder, padded with lanes that can never pass the support test (cos_support = 2
-    // > |d|), so the last vector reads nothing past the arrays.
-    alignas(64) double px[lanes] = {}, py[lanes] = {}, pz[lanes] = {}, pcs[lanes], pinv[lanes] = {},
-                                   pw[lanes] = {}, pgw[lanes] = {};
-    for (std::size_t l = 0; l < lanes; ++l) pcs[l] = 2.0;
-    for (std::size_t l = 0; j + l < end; ++l) {
-      px[l] = src.x[j + l];
-      py[l] = src.y[j + l];
-      pz[l] = src.z[j + l];
-      pcs[l] = src.cos_support[j + l];
-      pinv[l] = src.inv_scale[j + l];
-      pw[l] = src.weight[j + l];
-      pgw[l] = src.grad_weight[j + l];
+  std::size_t kept = 0;
+  for (std::size_t b0 = begin; b0 < end; b0 += batch) {
+    const std::size_t b1 = std::min(end, b0 + batch);
+    std::size_t count = 0, j = b0;
+    for (; j + lanes <= b1; j += lanes)
+      compact(support_mask(src.x + j, src.y + j, src.z + j, src.cos_support + j, vx, vy, vz), j, idx, count);
+    if (j < b1) {
+      // The remainder, padded with lanes that never pass (cos_support = 2 > |d|): the same
+      // vector arithmetic as the full lanes, so a pair's fate never depends on its position.
+      alignas(64) double px[lanes] = {}, py[lanes] = {}, pz[lanes] = {}, pcs[lanes];
+      for (std::size_t l = 0; l < lanes; ++l) {
+        const bool real = j + l < b1;
+        px[l] = real ? src.x[j + l] : 0.0;
+        py[l] = real ? src.y[j + l] : 0.0;
+        pz[l] = real ? src.z[j + l] : 0.0;
+        pcs[l] = real ? src.cos_support[j + l] : 2.0;
+      }
+      compact(support_mask(px, py, pz, pcs, vx, vy, vz), j, idx, count);
     }
-    pair_step<Shape, Gradient>(px, py, pz, pcs, pinv, pw, pgw, vx, vy, vz, acc);
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto s = static_cast<std::size_t>(idx[k]);
+      bx[k] = src.x[s];
+      by[k] = src.y[s];
+      bz[k] = src.z[s];
+      binv[k] = src.inv_scale[s];
+      bw[k] = src.weight[s];
+      bgw[k] = src.grad_weight[s];
+    }
+    const std::size_t padded = (count + lanes - 1) / lanes * lanes;
+    for (std::size_t k = count; k < padded; ++k) bx[k] = by[k] = bz[k] = binv[k] = bw[k] = bgw[k] = 0.0;
+    for (std::size_t k = 0; k < padded; k += lanes)
+      kept_step<Shape, Gradient>(bx + k, by + k, bz + k, binv + k, bw + k, bgw + k, vx, vy, vz, acc);
+    kept += count;
   }
   out.psi += horizontal_sum(acc.psi);
-  out.pairs += horizontal_sum(acc.pairs);
+  out.pairs += static_cast<double>(kept);
   if constexpr (Gradient) {
     out.tx += horizontal_sum(acc.tx);
     out.ty += horizontal_sum(acc.ty);

@@ -75,23 +75,32 @@ TEST_CASE("vectorised sums match the scalar reference loop to 1e-13") {
   }
 }
 
-TEST_CASE("baseline (SSE2) and best instruction sets agree to 1e-13") {
+TEST_CASE("every instruction set this CPU runs agrees with the baseline (SSE2) to 1e-13") {
   for (KernelKind kind : all_kinds) {
     const std::string kind_name = to_string(kind);
     CAPTURE(kind_name);
-    ParticleStore best = mixed_state(2000, 12);
-    ParticleStore base = best;
+    ParticleStore base = mixed_state(2000, 12);
     test::AllPairsSearch search;
-    search.build(best);
+    search.build(base);
     DensityEstimator est(kind);
-    est.prepare(best);
-    est.density_and_gradient(search, best);
-    MESSAGE("best instruction set: " << std::string(est.instruction_set()));
+    est.prepare(base);
     est.use_baseline_instructions(true);
     CHECK(std::string(est.instruction_set()) == "sse2");
     est.density_and_gradient(search, base);
-    check_close(base, best, 0.05);
+    for (const char* isa : {"avx2", "avx512"}) {
+      if (pair_sums::find_range_functions(isa) == nullptr) {
+        MESSAGE("this CPU does not run " << isa << ": not tested");
+        continue;
+      }
+      CAPTURE(std::string(isa));
+      ParticleStore other = base;
+      est.use_instruction_set(isa);
+      est.density_and_gradient(search, other);
+      check_close(base, other, 0.05);
+    }
   }
+  DensityEstimator est(KernelKind::cusp);
+  CHECK_THROWS_AS(est.use_instruction_set("neon"), InvalidArgument);
 }
 
 TEST_CASE("1 and 2 threads give bitwise identical results") {
