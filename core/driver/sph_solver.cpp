@@ -345,7 +345,12 @@ void SphSolver::step_adaptive(double t_limit) {
     const bool finite = std::isfinite(err);
     const double factor = finite ? std::clamp(0.9 * std::pow(std::max(err, 1e-10), -1.0 / 3.0), 0.2, 5.0) : 0.2;
     if (finite && err <= 1.0) {
-      check_state(dt);
+      try {
+        check_state(dt);
+      } catch (...) {
+        restore_start();  // keep the last good state, as the fixed-step integrators do
+        throw;
+      }
       kx_[0].swap(kx_[3]);
       ky_[0].swap(ky_[3]);
       kz_[0].swap(kz_[3]);
@@ -371,7 +376,8 @@ void SphSolver::step(double dt) {
 }
 
 void SphSolver::advance_to(double t_target) {
-  if (!std::isfinite(t_target)) throw_invalid("t_end", t_target, "a finite number");
+  if (!std::isfinite(t_target) || t_target < t_)
+    throw_invalid("t_target", t_target, "a finite time >= time() = " + std::to_string(t_));
   while (t_ < t_target) {
     if (options_.integrator == IntegratorKind::adaptive) {
       step_adaptive(t_target);
@@ -386,6 +392,50 @@ void SphSolver::advance_to(double t_target) {
       step_fixed(options_.dt);
     }
   }
+}
+
+SphState SphSolver::state() const {
+  return {store_, t_, steps_, rejected_, dt_next_, fsal_valid_, warned_step_, drift_matrix_, kx_, ky_, kz_};
+}
+
+void SphSolver::restore(const SphState& s) {
+  const std::size_t n = options_.N;
+  const ParticleStore& p = s.store;
+  if (p.size() != n) throw_invalid("state.store.size()", p.size(), "the solver's N = " + std::to_string(n));
+  for (const auto* a : {&p.y, &p.z, &p.h, &p.cos_support, &p.psi, &p.gx, &p.gy, &p.gz, &p.vx, &p.vy, &p.vz, &p.x0,
+                        &p.y0, &p.z0})
+    if (a->size() != n) throw_invalid("state.store arrays", a->size(), "every array of size N");
+  if (p.id.size() != n) throw_invalid("state.store.id.size()", p.id.size(), "N");
+  std::vector<char> seen(n, 0);
+  for (const std::uint32_t i : p.id) {
+    if (i >= n || seen[i]) throw_invalid("state.store.id", i, "a permutation of 0..N-1");
+    seen[i] = 1;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r2 = p.x[k] * p.x[k] + p.y[k] * p.y[k] + p.z[k] * p.z[k];
+    if (!(std::abs(r2 - 1.0) <= 1e-10)) throw_invalid("state.store position |u|^2", r2, "1 within 1e-10");
+    if (!(p.h[k] > 0.0 && p.h[k] <= std::numbers::pi / 4)) throw_invalid("state.store.h", p.h[k], "(0, pi/4]");
+  }
+  if (!std::isfinite(s.t)) throw_invalid("state.t", s.t, "a finite number");
+  if (!(s.dt_next > 0.0) || !std::isfinite(s.dt_next)) throw_invalid("state.dt_next", s.dt_next, "a finite number > 0");
+  if (!s.drift_matrix.allFinite()) throw_invalid("state.drift_matrix", "non-finite", "finite entries");
+  const std::size_t stages = kx_.size();
+  for (const auto* k : {&s.kx, &s.ky, &s.kz}) {
+    if (k->size() != stages) throw_invalid("state.stages", k->size(), std::to_string(stages) + " for this integrator");
+    for (const auto& stage : *k)
+      if (stage.size() != n) throw_invalid("state.stage size", stage.size(), "N");
+  }
+  store_ = p;
+  t_ = s.t;
+  steps_ = s.steps;
+  rejected_ = s.rejected;
+  dt_next_ = s.dt_next;
+  fsal_valid_ = s.fsal_valid;
+  warned_step_ = s.warned_step;
+  drift_matrix_ = s.drift_matrix;
+  kx_ = s.kx;
+  ky_ = s.ky;
+  kz_ = s.kz;
 }
 
 Eigen::Matrix3d SphSolver::second_moment() const { return second_moment_estimate(store_, options_.kernel); }

@@ -17,6 +17,18 @@
 
 namespace kinsph {
 
+/// Everything of an SphSolver that evolves during a run (for checkpoints): a solver built with
+/// the same model and options that restores it continues bitwise as the original would.
+struct SphState {
+  ParticleStore store;  // slot order, ids, positions, widths and the last estimates, as they are
+  double t = 0.0;
+  std::uint64_t steps = 0, rejected = 0;
+  double dt_next = 0.0;  // the adaptive integrator's next trial step
+  bool fsal_valid = false, warned_step = false;
+  Eigen::Matrix3d drift_matrix = Eigen::Matrix3d::Zero();
+  std::vector<AlignedVector<double>> kx, ky, kz;  // stage rates by particle id (FSAL: stage 0)
+};
+
 class SphSolver final : public Solver {
  public:
   SphSolver(DoiModel model, SphOptions options);
@@ -41,6 +53,11 @@ class SphSolver final : public Solver {
   double next_step_size() const noexcept { return dt_next_; }
   /// Rejected steps of the adaptive integrator so far.
   std::uint64_t rejected_steps() const noexcept { return rejected_; }
+
+  SphState state() const;
+  /// Replace the evolving state. InvalidArgument("state.<field>") unless it fits these options
+  /// (sizes, stage count, ids a permutation, unit positions, widths in (0, pi/4], finite time).
+  void restore(const SphState& state);
 
   /// Receives warnings (default: one line on stderr). Set to {} to silence.
   std::function<void(const std::string&)> on_warning;
