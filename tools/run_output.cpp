@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "core/stress.hpp"
 #include "tools/options.hpp"
 
 namespace kinsph::cli {
@@ -16,11 +17,29 @@ CsvObserver::CsvObserver(const std::string& path, bool append)
   out_.precision(15);
 }
 
+CsvObserver::CsvObserver(const std::string& path, bool append, const DoiModel& model)
+    : out_(path, append ? std::ios::app : std::ios::trunc), path_(path), model_(model) {
+  if (!out_) throw UsageError{"option --out: cannot open '" + path + "' for writing"};
+  if (!append) {
+    out_ << "t,S,uu_xx,uu_xy,uu_xz,uu_yy,uu_yz,uu_zz,n_x,n_y,n_z";
+    for (const char* part : {"sigma_", "sigma_v_"})
+      for (const char* c : {"xx", "xy", "xz", "yy", "yz", "zz"}) out_ << ',' << part << c;
+    out_ << '\n';
+  }
+  out_.precision(15);
+}
+
 void CsvObserver::observe(const Solver& solver) {
   const Eigen::Matrix3d uu = solver.second_moment();
   const Eigen::Vector3d n = director(uu);
   out_ << solver.time() << ',' << scalar_order_parameter(uu) << ',' << uu(0, 0) << ',' << uu(0, 1) << ',' << uu(0, 2)
-       << ',' << uu(1, 1) << ',' << uu(1, 2) << ',' << uu(2, 2) << ',' << n(0) << ',' << n(1) << ',' << n(2) << '\n';
+       << ',' << uu(1, 1) << ',' << uu(1, 2) << ',' << uu(2, 2) << ',' << n(0) << ',' << n(1) << ',' << n(2);
+  if (model_) {
+    const PolymerStress s = polymer_stress(uu, solver.fourth_moment(), model_->U, model_->flow.kappa(solver.time()));
+    for (const Eigen::Matrix3d& m : {s.total(), s.viscous})
+      out_ << ',' << m(0, 0) << ',' << m(0, 1) << ',' << m(0, 2) << ',' << m(1, 1) << ',' << m(1, 2) << ',' << m(2, 2);
+  }
+  out_ << '\n';
   out_.flush();
 }
 

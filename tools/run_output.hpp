@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "core/solver.hpp"
@@ -12,16 +13,21 @@
 namespace kinsph::cli {
 
 /// t,S,uu_xx,uu_xy,uu_xz,uu_yy,uu_yz,uu_zz,n_x,n_y,n_z — one row per observation.
+/// Given the run's model, the polymer stress follows (core/stress.hpp, units νkT, at the row's t):
+/// sigma_xx,sigma_xy,sigma_xz,sigma_yy,sigma_yz,sigma_zz (elastic + viscous), then the viscous
+/// part alone, sigma_v_xx … sigma_v_zz.
 class CsvObserver final : public Observer {
  public:
   explicit CsvObserver(const std::string& path);   // throws UsageError if the file cannot be opened
   /// append: add rows to an existing file (no header), as a restarted run does.
   CsvObserver(const std::string& path, bool append);
+  CsvObserver(const std::string& path, bool append, const DoiModel& model);
   void observe(const Solver& solver) override;
 
  private:
   std::ofstream out_;
   std::string path_;
+  std::optional<DoiModel> model_;  // set: write the stress columns
 };
 
 /// A one-line progress bar on stderr, redrawn at each observation.
