@@ -22,6 +22,9 @@ const char* kUsage =
     "  kinsph exact --U 7.5 --Pe 2 [--profile psi.csv] [--points 361]\n"
     "  kinsph compare [run options, --method sph|bd] [--oracle-L 32] [--oracle-tol 1e-10] [--from T]\n"
     "                 [--out side-by-side.csv] [--summary errors.json]\n"
+    "  kinsph reproduce fig4|fig5|...|fig12|all [--out-dir DIR] [--threads N]   (the paper's figures: CSV + PNG)\n"
+    "  kinsph converge [run options] [--quantity S|uu_xx|uu_xy|...] [--target 0.005] [--max-N 20000]\n"
+    "                  [--oracle-L 32] [--out levels.csv]   (N2 = 2^(9/4) N1, H ~ N^(-1/9), error ~ 3.4 (q1 - q2))\n"
     "With no options, `kinsph run` runs the paper's Fig. 5 case and prints S beside the exact value.\n";
 }
 
@@ -31,11 +34,13 @@ int main(int argc, char** argv) {
     if (std::strcmp(cmd, "run") == 0) return kinsph::cli::run_command(argc, argv);
     if (std::strcmp(cmd, "exact") == 0) return kinsph::cli::exact_command(argc, argv);
     if (std::strcmp(cmd, "compare") == 0) return kinsph::cli::compare_command(argc, argv);
+    if (std::strcmp(cmd, "reproduce") == 0) return kinsph::cli::reproduce_command(argc, argv);
+    if (std::strcmp(cmd, "converge") == 0) return kinsph::cli::converge_command(argc, argv);
     if (std::strcmp(cmd, "help") == 0 || std::strcmp(cmd, "--help") == 0 || std::strcmp(cmd, "-h") == 0) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    std::cerr << "kinsph: error: unknown command '" << cmd << "' (allowed: run, exact, compare, help)\n";
+    std::cerr << "kinsph: error: unknown command '" << cmd << "' (allowed: run, exact, compare, reproduce, converge, help)\n";
     return 2;
   } catch (const kinsph::cli::UsageError& e) {
     std::cerr << "kinsph: error: " << e.message << '\n';
