@@ -3,7 +3,7 @@
 // (paper §6, method.md): with Ω = 0 the probability flux vanishes for
 //   ψ(θ) ∝ exp(k cos²θ),  k = (3/2)(Pe + U s),  s = ⟨P₂(cosθ)⟩_k,
 // θ from the stretching axis z. Pe = 0 is the rest state (isotropic s = 0 and, for U above
-// ≈ 4.4856, nematic branches). The scalar order parameter of a branch is |s|.
+// ≈ 4.48766, nematic branches). The scalar order parameter of a branch is |s|.
 #include <vector>
 
 namespace kinsph {

@@ -27,7 +27,7 @@ void fill_watson(ParticleStore& store, std::size_t N, double kappa, const Eigen:
 
 /// Samples of the exact rest-nematic equilibrium at nematic strength U: Watson with
 /// κ = (3/2) U s, s the largest self-consistent ⟨P₂⟩ (elongation_steady_state(U, 0)); below the
-/// nematic spinodal (U ≲ 4.4856) that is s = 0, the isotropic state. InvalidArgument("U") if non-finite.
+/// nematic spinodal (U < 4.48766) that is s = 0, the isotropic state. InvalidArgument("U") if non-finite.
 void fill_rest_nematic(ParticleStore& store, std::size_t N, double U, const Eigen::Vector3d& axis, std::uint64_t seed);
 
 /// The uniform double in [0, 1) made from one raw 64-bit draw (exposed so that tests and other
