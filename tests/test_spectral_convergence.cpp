@@ -83,7 +83,8 @@ TEST_CASE("shear U = 4, Pe = 1 to t = 10: L = 24 and L = 32 agree to 1e-8") {
 }
 
 TEST_CASE("shear U = 8, Pe = 21 to t = 1: L = 24 and L = 32 agree to 1e-8") {
-  // (To t = 10 they differ by 6e-9 at most at the output times; measured, see the report.)
+  // Only the cheap start is tested: over t ≤ 10 (measured, 100 output times) L = 24 vs 32 reach
+  // 1.2e-8 near t = 9.1, while L = 32 vs 40 stay below 7e-14, so runs to t = 10 need L = 32.
   SpectralSolver a = make(8.0, Flow::shear(21.0), 24, "isotropic", 1e-3);
   SpectralSolver b = make(8.0, Flow::shear(21.0), 32, "isotropic", 1e-3);
   a.advance_to(1.0);
