@@ -10,6 +10,10 @@
 // queries. Each query's sum is taken by one thread in the search's fixed range order, so ψ and
 // ∇ψ are bitwise the same for any thread count.
 //
+// Order of accuracy (paper Eqs. 7, 14; the kernels are symmetric and non-negative, i.e. second
+// order): ψ has bias O(h²) and variance O(1/(N h²)), so MISE ∝ N^(−2/3) at h ∝ N^(−1/6);
+// ∇ψ has bias O(h²) and variance O(1/(N h⁴)), rms error ∝ N^(−2/9) at h ∝ N^(−1/9). Both rates
+// are tested (tests/test_density_statistics.cpp).
 // Accuracy per pair: θ to a few ulp (fast_asin), so ψ and ∇ψ carry relative rounding errors
 // of order (number of pairs)·ε — the estimate's own statistical error dominates by far.
 #include <Eigen/Dense>

@@ -59,7 +59,9 @@ const RangeFunctions* find_range_functions(std::string_view name) noexcept {
   __builtin_cpu_init();
   if (name == "sse2") return &baseline_range_functions();
   if (name == "avx2" && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return &avx2;
-  if (name == "avx512" && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) return &avx512;
+  if (name == "avx512" && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+      __builtin_cpu_supports("avx512vl"))
+    return &avx512;
   return nullptr;
 }
 

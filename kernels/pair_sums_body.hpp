@@ -14,6 +14,9 @@
 // (3 FMA, 2 bit ops), chord (3 FMA + 3 FMA), one packed sqrt; cusp/spline: cos(θ/2) (1 sqrt),
 // asin (degree-12 polynomial: 13 FMA, 2 blends), the shape (≈5 FMA, spline 2 blends), one
 // division for 1/sin θ; then 5 accumulations. Wendland: no asin, no second sqrt, no division.
+// Checked in the assembly (objdump of pair_sums.cpp.o, GCC 12 -O3): the AVX-512 cusp gradient
+// sum is 536 instructions, 134 on zmm registers; its kept-pair loop issues 2 vsqrtpd zmm and
+// one masked vdivpd zmm per 8 pairs, and 31 FMAs over both passes; no scalar libm call.
 
 #ifndef KINSPH_PAIR_LANES
 #error "define KINSPH_PAIR_LANES before including kernels/pair_sums_body.hpp"
