@@ -39,7 +39,8 @@ void BM_SpectralShearSteps(benchmark::State& state) {
 }
 BENCHMARK(BM_SpectralShearSteps)->Arg(24)->Arg(32)->Arg(40)->Arg(48)->Unit(benchmark::kMillisecond);
 
-// Whole runs from isotropic + perturbation 1e-3: U = 4, Pe = 1 to t = 10 and U = 8, Pe = 21 to t = 10.
+// Whole runs to t = 10 from isotropic + perturbation 1e-3, each at the L its L-vs-(L+8) check needs
+// (below 1e-8 in ⟨uu⟩ over the run): U = 4, Pe = 1 at 24; U = 8, Pe = 21 at 28; U = 8, Pe = 100 at 40.
 void BM_SpectralShearRun(benchmark::State& state) {
   const int L = static_cast<int>(state.range(0));
   const double U = static_cast<double>(state.range(1));
@@ -54,8 +55,8 @@ void BM_SpectralShearRun(benchmark::State& state) {
 }
 BENCHMARK(BM_SpectralShearRun)
     ->Args({24, 4, 1})
-    ->Args({24, 8, 21})
-    ->Args({32, 8, 21})
+    ->Args({28, 8, 21})
+    ->Args({40, 8, 100})
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 
