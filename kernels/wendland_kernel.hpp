@@ -6,7 +6,7 @@
 // exactly the geodesic cap θ < 2h (chord 2 sin(θ/2) ≤ 2 sin h ⟺ θ ≤ 2h for 2h ≤ π), and on the
 // sphere dA = chord d(chord) dφ, so every integral of this kernel is a polynomial in sin²h.
 // For a gradient by θ use the chain rule dq/dθ = cos(θ/2) / sin h = sqrt((1 + u·v)/2) / sin h.
-// Branch-free (select only) so that loops over q vectorise.
+// Written with the positive part x₊ = (x + |x|)/2: no branches, so loops over q vectorise.
 
 namespace kinsph {
 
@@ -14,14 +14,17 @@ struct WendlandKernel {
   static constexpr double support = 2.0;
 
   static constexpr double value(double q) noexcept {
-    const double t = 1.0 - 0.5 * q;
+    const double t = positive_part(1.0 - 0.5 * q);
     const double t2 = t * t;
-    return q < support ? t2 * t2 * (1.0 + 2.0 * q) : 0.0;
+    return t2 * t2 * (1.0 + 2.0 * q);
   }
   static constexpr double derivative(double q) noexcept {
-    const double t = 1.0 - 0.5 * q;
-    return q < support ? -5.0 * q * t * t * t : 0.0;
+    const double t = positive_part(1.0 - 0.5 * q);
+    return -5.0 * q * t * t * t;
   }
+
+ private:
+  static constexpr double positive_part(double x) noexcept { return 0.5 * (x + (x < 0.0 ? -x : x)); }
 };
 
 }  // namespace kinsph

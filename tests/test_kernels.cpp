@@ -127,6 +127,15 @@ TEST_CASE("kernel shapes: Eq. 12/13 values, compact support, continuity") {
   // Eq. 13 as printed: 1 − (3/2)(x − x²/2 + x³/12).
   for (double q = 0.0; q <= 2.0; q += 0.125)
     CHECK(CuspKernel::value(q) == doctest::Approx(1 - 1.5 * (q - q * q / 2 + q * q * q / 12)).epsilon(1e-15));
+  // Eq. 12 as printed (the library evaluates the equivalent B-spline form), and Wendland's formula.
+  for (double q = 0.0; q < 2.0; q += 1.0 / 64) {
+    const double eq12 = q <= 1.0 ? 1 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * (2 - q) * (2 - q) * (2 - q);
+    const double eq12_slope = q <= 1.0 ? -3 * q + 2.25 * q * q : -0.75 * (2 - q) * (2 - q);
+    CHECK(std::abs(SplineKernel::value(q) - eq12) <= 4e-16);
+    CHECK(std::abs(SplineKernel::derivative(q) - eq12_slope) <= 1e-15);
+    CHECK(std::abs(WendlandKernel::value(q) - std::pow(1 - q / 2, 4) * (1 + 2 * q)) <= 1e-15);
+    CHECK(std::abs(CuspKernel::derivative_off_centre(q) + 1.5 * (1 - q / 2) * (1 - q / 2)) <= 1e-15);
+  }
   for (double q : {2.0, 2.5, 10.0}) {
     CHECK(CuspKernel::value(q) == 0.0);
     CHECK(SplineKernel::value(q) == 0.0);
@@ -141,6 +150,7 @@ TEST_CASE("kernel shapes: Eq. 12/13 values, compact support, continuity") {
   CHECK(SplineKernel::derivative(below) == doctest::Approx(SplineKernel::derivative(1.0)).epsilon(1e-15));
   // §5.1: the cusp kernel's slope at the centre is defined as 0; the spline's vanishes anyway.
   CHECK(CuspKernel::derivative(0.0) == 0.0);
+  CHECK(CuspKernel::derivative_off_centre(0.0) == -1.5);
   CHECK(SplineKernel::derivative(0.0) == 0.0);
 }
 
