@@ -8,14 +8,14 @@
 //  * Frame: coordinates are taken in a frame whose third axis is that director, so a cluster at
 //    any orientation sits in a small axis-aligned box.
 //  * Width classes (powers of two of the chord reach, search/width_classes.hpp): one grid per
-//    class with cell edge ≥ that class's largest chord reach, so a query visits at most 3×3×3
-//    cells per class and side, and a few h = π/4 particles do not coarsen the grid of the rest.
+//    class with cell edge ≥ half that class's largest chord reach, so a query visits at most
+//    5×5×5 cells per class and side, and a few h = π/4 particles do not coarsen the grid of the rest.
 //  * Each grid covers only the bounding box of its class's folded positions, with at most
 //    8·N_class + 64 cells (the edge grows if needed): memory stays O(N) even for sharp
 //    clusters, where a grid over the whole [−1,1]³ would need (2/edge)³ mostly empty cells.
 //  * The store is sorted by (class, cell) with cells in row-major order (axis 0 fastest), built
-//    by count → exclusive scan → stable permute. A row of up to three cells along axis 0 is then
-//    one contiguous slot range, so a query emits at most 9 ranges per side and class; the real
+//    by count → exclusive scan → stable permute. A row of up to five cells along axis 0 is then
+//    one contiguous slot range, so a query emits at most 25 ranges per side and class; the real
 //    and ghost sides' ranges are merged so no slot is visited twice.
 #include <algorithm>
 #include <array>
@@ -26,10 +26,6 @@
 #include "core/particle_store.hpp"
 #include "search/neighbour_list.hpp"
 #include "search/width_classes.hpp"
-
-#ifndef KINSPH_CELLS_PER_REACH
-#define KINSPH_CELLS_PER_REACH 2
-#endif
 
 namespace kinsph {
 
@@ -68,7 +64,9 @@ class CellListSearch {
  private:
   // Cell edge ≥ reach / cells_per_reach: a window [q − r, q + r] then meets at most
   // 2·cells_per_reach + 1 cells per axis, so (2·cells_per_reach + 1)² rows along axis 0 per side.
-  static constexpr int cells_per_reach = KINSPH_CELLS_PER_REACH;
+  // 2 rather than 1: the scanned box shrinks from ~3r to ~2.5r a side, which measured ~30% fewer
+  // candidates per pair (6.6–7.2 → 4.5–4.9 on Watson κ = 50, adaptive widths) for 25 rows, not 9.
+  static constexpr int cells_per_reach = 2;
   static constexpr int max_rows = (2 * cells_per_reach + 1) * (2 * cells_per_reach + 1);
 
   struct Range {
