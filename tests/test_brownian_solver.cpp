@@ -59,11 +59,12 @@ TEST_CASE("bad arguments raise InvalidArgument naming the parameter") {
     CHECK(parameter_of([dt] { BrownianSolver(DoiModel{}, options(10, dt)); }) == "dt");
   for (const char* init : {"", "isotropic ", "nematic", "nematic-w", "aligned-xy", "random"})
     CHECK(parameter_of([init] { BrownianSolver(DoiModel{}, options(10, 1e-3, init)); }) == "init");
-  CHECK(parameter_of([] {
-          BrownianOptions o = options(10, 1e-3);
-          o.kde_width = -0.1;
-          BrownianSolver(DoiModel{}, o);
-        }) == "kde_width");
+  for (double w : {-0.1, 1e-5, 5.0, std::nan("")})
+    CHECK(parameter_of([w] {
+            BrownianOptions o = options(10, 1e-3);
+            o.kde_width = w;
+            BrownianSolver(DoiModel{}, o);
+          }) == "kde_width");
   CHECK(parameter_of([] { BrownianSolver(DoiModel{std::nan(""), Flow{}}, options(10, 1e-3)); }) == "U");
   BrownianSolver s(DoiModel{}, options(10, 0.1));
   s.advance_to(0.3);

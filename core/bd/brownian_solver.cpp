@@ -17,8 +17,8 @@ namespace {
 BrownianOptions checked(BrownianOptions o) {
   if (o.N < 1) throw_invalid("N", o.N, "an integer >= 1");
   if (!(o.dt > 0.0) || !std::isfinite(o.dt)) throw_invalid("dt", o.dt, "a finite number > 0");
-  if (!(o.kde_width >= 0.0) || !std::isfinite(o.kde_width))
-    throw_invalid("kde_width", o.kde_width, "a finite number >= 0 (0: automatic)");
+  if (!(o.kde_width == 0.0 || (o.kde_width >= 1e-4 && o.kde_width <= 4.0)))
+    throw_invalid("kde_width", o.kde_width, "0 (automatic) or a width in [1e-4, 4] radians");
   return o;
 }
 
@@ -51,6 +51,7 @@ void BrownianSolver::advance_to(double t_target) {
   for (std::uint64_t k = 1; time_ < t_target; ++k) {
     double t_next = t0 + static_cast<double>(k) * dt;
     if (t_next >= t_target - 1e-9 * dt) t_next = t_target;
+    if (!(t_next > time_)) throw_invalid("dt", dt, "a step larger than the spacing of doubles at time() (it would not advance)");
     step(t_next - time_);
     time_ = t_next;
   }

@@ -34,7 +34,7 @@ struct BrownianOptions {
   /// of U) | "aligned-x|y|z" (every rod along the axis); anything else: InvalidArgument("init").
   std::string init = "isotropic";
   /// Angular width h of the density estimate of density_at (radians); 0 chooses N^(-1/6).
-  /// InvalidArgument("kde_width") unless finite and ≥ 0.
+  /// InvalidArgument("kde_width") unless 0 or in [1e-4, 4].
   double kde_width = 0.0;
 };
 
