@@ -1,5 +1,6 @@
 #include "kernels/kernel_integrals.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -29,7 +30,7 @@
 //           J_(n,m) = ∫_1^2 (2−x)^n x^m dx = (1 + m J_(n+1,m−1))/(n+1), J_(n,0) = 1/(n+1)  (positive terms).
 // The series converges for all h, but its terms grow like (10h)^m/m!, so it is used only for
 // h < kernel_series_switch_width = 0.8: measured against 32-digit quadrature, the series holds
-// ≲ 2e-15 relative below it and the closed form ≲ 5e-15 above it (the closed form is still
+// ≲ 2e-15 relative below it and the closed form ≲ 1.3e-14 above it (the closed form is still
 // 3e-13 off for ⟨sin⁴θ⟩ at h = 0.5, the series 1e-12 off for ⟨P₄⟩ at h = π/2).
 //
 // Wendland (chord c = 2 sin(θ/2) = q sin h): on the sphere cosθ = 1 − c²/2, so dA = c dc dφ and
@@ -104,41 +105,70 @@ double spline_power_moment(int m) {
   return inner + 0.25 * j;
 }
 
-template <std::size_t N>
-double closed_integral(const CubicPiece (&pieces)[N], SineWeight w, double h) {
-  double g = w.a1 * sine_transform(pieces, h);
-  if (w.a3 != 0.0) g += w.a3 * sine_transform(pieces, 3.0 * h);
-  if (w.a5 != 0.0) g += w.a5 * sine_transform(pieces, 5.0 * h);
-  return h * g;
-}
+constexpr int max_series_terms = 80;
+using OddMoments = std::array<double, max_series_terms>;  // M_(2k+1), k = 0..79
 
 template <class PowerMoment>
-double series_integral(PowerMoment power_moment, SineWeight w, double h) {
+OddMoments odd_moment_table(PowerMoment power_moment) {
+  OddMoments t{};
+  for (int k = 0; k < max_series_terms; ++k) t[k] = power_moment(2 * k + 1);
+  return t;
+}
+
+const OddMoments& odd_moments(KernelKind kind) {
+  static const OddMoments cusp = odd_moment_table(cusp_power_moment);
+  static const OddMoments spline = odd_moment_table(spline_power_moment);
+  return kind == KernelKind::cusp ? cusp : spline;
+}
+
+// ∫_0^{2h} K(θ/h) w(θ) dθ for each weight, from the three sine transforms G(h), G(3h), G(5h).
+template <std::size_t W>
+std::array<double, W> closed_integrals(KernelKind kind, const std::array<SineWeight, W>& weights, double h) {
+  const auto transform = [&](double b) {
+    return kind == KernelKind::cusp ? sine_transform(cusp_pieces, b) : sine_transform(spline_pieces, b);
+  };
+  bool need3 = false, need5 = false;
+  for (const auto& w : weights) {
+    need3 = need3 || w.a3 != 0.0;
+    need5 = need5 || w.a5 != 0.0;
+  }
+  const double g1 = transform(h), g3 = need3 ? transform(3 * h) : 0.0, g5 = need5 ? transform(5 * h) : 0.0;
+  std::array<double, W> out{};
+  for (std::size_t i = 0; i < W; ++i) out[i] = h * (weights[i].a1 * g1 + weights[i].a3 * g3 + weights[i].a5 * g5);
+  return out;
+}
+
+// The same by the power series, all weights in one pass over k.
+template <std::size_t W>
+std::array<double, W> series_integrals(KernelKind kind, const std::array<SineWeight, W>& weights, double h) {
+  const OddMoments& moments = odd_moments(kind);
   const double h2 = h * h;
-  double term = h;            // h^(2k+1)/(2k+1)!
+  double term = h;                // h^(2k+1)/(2k+1)!
   double pow3 = 3.0, pow5 = 5.0;  // ω^(2k+1)
-  double sum = 0.0;
-  for (int k = 0; k < 80; ++k) {
-    const double ck = w.a1 + w.a3 * pow3 + w.a5 * pow5;
-    const double scale = term * power_moment(2 * k + 1);
-    // |C_k| can vanish for small k, so convergence is judged on the bound Σ|a_ω| ω^(2k+1).
-    const double bound = scale * (std::abs(w.a1) + std::abs(w.a3) * pow3 + std::abs(w.a5) * pow5);
-    const double t = ck * scale;
-    sum += (k % 2 == 0) ? t : -t;
-    if (k >= 3 && bound <= 1e-18 * std::abs(sum)) break;
+  std::array<double, W> sum{};
+  for (int k = 0; k < max_series_terms; ++k) {
+    const double scale = (k % 2 == 0 ? term : -term) * moments[k];
+    bool converged = k >= 3;
+    for (std::size_t i = 0; i < W; ++i) {
+      const SineWeight& w = weights[i];
+      sum[i] += (w.a1 + w.a3 * pow3 + w.a5 * pow5) * scale;
+      // C_k can vanish for small k, so convergence is judged on the bound Σ|a_ω| ω^(2k+1).
+      const double bound = std::abs(scale) * (std::abs(w.a1) + std::abs(w.a3) * pow3 + std::abs(w.a5) * pow5);
+      converged = converged && bound <= 1e-18 * std::abs(sum[i]);
+    }
+    if (converged) break;
     term *= h2 / ((2.0 * k + 2) * (2.0 * k + 3));
     pow3 *= 9.0;
     pow5 *= 25.0;
   }
-  return h * sum;
+  for (double& x : sum) x *= h;
+  return sum;
 }
 
-// ∫_0^{2h} K(θ/h) w(θ) dθ for the cusp or spline kernel.
-double polar_integral(KernelKind kind, SineWeight w, double h) {
-  const bool series = h < kernel_series_switch_width;
-  if (kind == KernelKind::cusp)
-    return series ? series_integral(cusp_power_moment, w, h) : closed_integral(cusp_pieces, w, h);
-  return series ? series_integral(spline_power_moment, w, h) : closed_integral(spline_pieces, w, h);
+// ∫_0^{2h} K(θ/h) w(θ) dθ for the cusp or spline kernel, for each weight.
+template <std::size_t W>
+std::array<double, W> polar_integrals(KernelKind kind, const std::array<SineWeight, W>& weights, double h) {
+  return h < kernel_series_switch_width ? series_integrals(kind, weights, h) : closed_integrals(kind, weights, h);
 }
 
 double wendland_power_moment(int m) {
@@ -177,14 +207,16 @@ KernelMoments wendland_moments(double h) {
 }
 
 KernelMoments polar_moments(KernelKind kind, double h) {
-  const double mass = polar_integral(kind, weight_one, h);
-  const auto average = [&](SineWeight w) { return polar_integral(kind, w, h) / mass; };
+  static constexpr std::array<SineWeight, 7> weights{weight_one, weight_cos2, weight_sin2, weight_cos4,
+                                                     weight_p4,  weight_b,    weight_c};
+  const std::array<double, 7> v = polar_integrals(kind, weights, h);
+  const double mass = v[0];
   KernelMoments m{};
   m.normalisation = two_pi * mass;
-  m.alpha = average(weight_cos2);
-  m.beta = 0.5 * average(weight_sin2);
-  m.mu4 = average(weight_cos4);
-  m.fourth = {average(weight_p4), average(weight_b), average(weight_c)};
+  m.alpha = v[1] / mass;
+  m.beta = 0.5 * v[2] / mass;
+  m.mu4 = v[3] / mass;
+  m.fourth = {v[4] / mass, v[5] / mass, v[6] / mass};
   return m;
 }
 
@@ -201,7 +233,7 @@ double kernel_normalisation(KernelKind kind, double h) {
     const double s = std::sin(h);
     return wendland_normalisation(s * s);
   }
-  return two_pi * polar_integral(kind, weight_one, h);
+  return two_pi * polar_integrals(kind, std::array<SineWeight, 1>{weight_one}, h)[0];
 }
 
 double kernel_second_moment(KernelKind kind, double h) { return kernel_moments(kind, h).alpha; }

@@ -4,10 +4,12 @@
 // pair) and throws InvalidArgument("h") otherwise. θ is measured from the kernel's centre n,
 // W = K/A, and for the Wendland kernel K is evaluated in its chord variable (wendland_kernel.hpp).
 //
-// Accuracy: relative error a few ulp (≲ 1e-14) for every h in (0, π/2]. The closed forms of the
-// cusp and spline integrals lose ~h⁻⁸ in cancellation for small h, so below
-// kernel_series_switch_width a convergent power series in h (with the cancelling leading terms
-// removed exactly) is used instead; the Wendland integrals are polynomials in sin²h (no switch).
+// Accuracy: relative error ≲ 2e-14 for every h in (0, π/2] (measured against 32-digit quadrature:
+// worst 1.3e-14, the spline's c at h = 0.85; a = ⟨P₄⟩ changes sign and is good to 5e-16 absolute).
+// The closed forms of the cusp and spline integrals lose ~h⁻⁸ in cancellation for small h, so
+// below kernel_series_switch_width a convergent power series in h (with the cancelling leading
+// terms removed exactly) is used instead; the Wendland integrals are polynomials in sin²h.
+// Cost (loaded 2-core machine, CPU time): kernel_moments ≈ 0.1–0.2 µs, kernel_normalisation ≈ 10–50 ns.
 // The derivation is in kernel_integrals.cpp.
 #include <Eigen/Dense>
 
