@@ -134,10 +134,16 @@ void solver_args(benchmark::internal::Benchmark* b) {
     for (int n : {10000, 100000, 1000000}) b->Args({n, threads});
   b->ArgNames({"N", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
 }
+// The reference is ~10x slower: N = 10⁶ would take seconds per iteration and says nothing new.
+void reference_args(benchmark::internal::Benchmark* b) {
+  for (int threads : {1, 2})
+    for (int n : {10000, 100000}) b->Args({n, threads});
+  b->ArgNames({"N", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
+}
 
 }  // namespace
 
 BENCHMARK(BM_bd_solver)->Apply(solver_args);
-BENCHMARK(BM_plain_euler_maruyama)->Apply(solver_args);
+BENCHMARK(BM_plain_euler_maruyama)->Apply(reference_args);
 BENCHMARK(BM_philox_words);
 BENCHMARK_MAIN();
