@@ -16,6 +16,10 @@
 //
 // Accuracy: spectral in L for smooth ψ; local error per coefficient ≤ tol (max norm, absolute)
 // per accepted step; ∫ψ dA = 1 is exact (the l = 0 row of every drift matrix is exactly zero).
+// Measured L for max |⟨uu⟩_L − ⟨uu⟩_{L+8}| < 1e-8 over t ≤ 10 from isotropic + perturb 1e-3:
+// U = 4, Pe = 1: 24 (4e-16); U = 8, Pe = 21: 26 (24 gives 1.2e-8); U = 8, Pe = 100: 40 (32 gives
+// 7.6e-8, early). Elongation U = 7.5, Pe = 2: S to 1e-9 needs L = 32, ψ pointwise to 1e-9 needs 40.
+// At tol = 1e-10 the time-integration error of those runs is ~3e-11 (checked against tol = 1e-12).
 #include <Eigen/Dense>
 #include <array>
 #include <cstdint>
