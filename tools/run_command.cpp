@@ -4,10 +4,13 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 #include "core/errors.hpp"
 #include "core/exact_elongation.hpp"
+#include "core/io/output_clock.hpp"
 #include "tools/commands.hpp"
+#include "tools/run_checkpoint.hpp"
 #include "tools/run_output.hpp"
 #include "tools/solver_factory.hpp"
 
@@ -15,10 +18,14 @@ namespace kinsph::cli {
 
 int run_command(int argc, char** argv) {
   auto names = solver_option_names();
+  for (const auto& name : checkpoint_option_names()) names.insert(name);
   Options o(names, {"quiet"});
   o.parse(argc, argv, 2);
+  const auto restart = load_restart(o);  // the checkpoint's parameters become the options
   const std::string method = o.choice("method", "sph", {"sph", "spectral", "bd"});
   apply_defaults(o, method);
+  if ((o.given("checkpoint") || restart) && method != "sph")
+    throw UsageError{"option --checkpoint/--restart: not available for --method " + method + " (allowed: --method sph)"};
 
   const bool quiet = o.flag("quiet");
   if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1, 1, 1024)));
@@ -35,12 +42,25 @@ int run_command(int argc, char** argv) {
   } catch (const InvalidArgument& e) {
     throw UsageError{"option --" + e.parameter() + ": " + e.what()};
   }
+  io::OutputClock clock{solver->time(), every, 0};
+  if (restart) restore_run(*solver, *restart, clock);
+  std::unique_ptr<CheckpointWriter> checkpoint;
+  if (o.given("checkpoint"))
+    checkpoint = std::make_unique<CheckpointWriter>(
+        o.text("checkpoint", ""), o.real("checkpoint-every", 1.0, 0.0, 1e9, true, false, "a finite number in (0, 1e9]"),
+        resolved_parameters(o), clock, restart ? &*restart : nullptr);
   summary.N = o.given("N") || method != "spectral" ? static_cast<std::size_t>(o.integer("N", 0, 0, std::int64_t{1} << 31)) : 0;
 
   ObserverList observers;
   std::unique_ptr<CsvObserver> csv;
   if (o.given("out")) {
-    csv = std::make_unique<CsvObserver>(o.text("out", ""));
+    // A restarted run keeps the rows up to its checkpoint and appends the rest, so the file ends
+    // up as the uninterrupted run's; without those rows it starts a new file at the restart.
+    const std::string path = o.text("out", "");
+    const bool append = restart && keep_csv_rows(path, clock.taken + 1);
+    if (restart && !append)
+      std::cerr << "kinsph: warning: --out " << path << " lacks the rows before the restart; starting it afresh\n";
+    csv = std::make_unique<CsvObserver>(path, append);
     observers.add(csv.get());
   }
   std::unique_ptr<ProgressBar> bar;
@@ -52,11 +72,28 @@ int run_command(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   int status = 0;
   try {
-    run_observed(*solver, t_end, every, observers);
+    if (!restart) observers.observe(*solver);  // a restarted run has its first observation already
+    if (checkpoint) observers.add(checkpoint.get());
+    io::run_outputs(*solver, clock, t_end, observers);
+    if (checkpoint) checkpoint->write(*solver, "ok");
   } catch (const RuntimeFailure& e) {
     summary.status = "failed";
     summary.error = e.what();
     status = 1;
+    if (checkpoint) {
+      // The solver restored the start of the failed step: that is the last good state.
+      std::ostringstream os;
+      try {
+        checkpoint->write(*solver, "failed");
+        os << " It was written to " << checkpoint->path() << " (t = " << solver->time() << ", step "
+           << solver->steps() << "); continue with --restart " << checkpoint->path() << '.';
+      } catch (const RuntimeFailure& w) {
+        os << " Writing the last good state failed: " << w.what();
+      }
+      summary.error += os.str();
+    } else {
+      summary.error += " (Give --checkpoint FILE to have the last good state written.)";
+    }
   }
   bar.reset();
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
