@@ -1,0 +1,291 @@
+// Checkpoint container and SPH state: exact round trips, refusal of every damaged file, and
+// restarts that continue bitwise.
+#include <doctest/doctest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "core/driver/sph_solver.hpp"
+#include "core/errors.hpp"
+#include "core/io/checkpoint_file.hpp"
+#include "core/io/crc32.hpp"
+#include "core/io/sph_checkpoint.hpp"
+
+using namespace kinsph;
+using namespace kinsph::io;
+
+namespace {
+
+std::string scratch(const std::string& name) {
+  const std::string dir = std::string(KINSPH_BINARY_DIR) + "/tests/checkpoint_scratch";
+  std::filesystem::create_directories(dir);
+  return dir + "/" + name;
+}
+
+CheckpointData sample() {
+  CheckpointData d;
+  d.text["param.dt"] = "0.03";
+  d.text["empty"] = "";
+  d.reals["bits"] = {0.1, -0.0, std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::quiet_NaN(), 1e308};
+  d.reals["none"] = {};
+  d.integers["ids"] = {0, 1, std::numeric_limits<std::uint64_t>::max()};
+  return d;
+}
+
+// The refusal must be a typed error naming the parameter "checkpoint", with a reason.
+void expect_refused(std::span<const std::uint8_t> bytes, const std::string& reason) {
+  try {
+    (void)decode_checkpoint(bytes, "damaged.ckpt");
+    FAIL("accepted a damaged checkpoint (" << reason << ")");
+  } catch (const InvalidArgument& e) {
+    CHECK(e.parameter() == "checkpoint");
+    const std::string what = e.what();
+    CHECK(what.find("damaged.ckpt") != std::string::npos);
+    CHECK(what.find(reason) != std::string::npos);
+  }
+}
+
+SphOptions small_options(IntegratorKind integrator, PilotWidths pilot = PilotWidths::fixed) {
+  SphOptions o;
+  o.N = 200;
+  o.H = 0.5;
+  o.integrator = integrator;
+  o.dt = 0.01;
+  o.tol = 1e-5;
+  o.pilot = pilot;
+  return o;
+}
+
+void require_same_state(const SphSolver& a, const SphSolver& b) {
+  REQUIRE(a.time() == b.time());
+  REQUIRE(a.steps() == b.steps());
+  REQUIRE(a.rejected_steps() == b.rejected_steps());
+  REQUIRE(a.next_step_size() == b.next_step_size());
+  const ParticleStore& p = a.particles();
+  const ParticleStore& q = b.particles();
+  REQUIRE(p.size() == q.size());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    REQUIRE(p.id[k] == q.id[k]);
+    REQUIRE(std::bit_cast<std::uint64_t>(p.x[k]) == std::bit_cast<std::uint64_t>(q.x[k]));
+    REQUIRE(std::bit_cast<std::uint64_t>(p.y[k]) == std::bit_cast<std::uint64_t>(q.y[k]));
+    REQUIRE(std::bit_cast<std::uint64_t>(p.z[k]) == std::bit_cast<std::uint64_t>(q.z[k]));
+    REQUIRE(std::bit_cast<std::uint64_t>(p.h[k]) == std::bit_cast<std::uint64_t>(q.h[k]));
+  }
+  const Eigen::Matrix3d ua = a.second_moment(), ub = b.second_moment();
+  for (int i = 0; i < 9; ++i) REQUIRE(ua.data()[i] == ub.data()[i]);
+}
+
+}  // namespace
+
+TEST_CASE("CRC-32 matches the standard check values") {
+  // The check value of the IEEE CRC-32 catalogue entry, and two values every zlib gives.
+  const std::string nine = "123456789";
+  CHECK(crc32({reinterpret_cast<const std::uint8_t*>(nine.data()), nine.size()}) == 0xCBF43926u);
+  CHECK(crc32({}) == 0u);
+  const std::string fox = "The quick brown fox jumps over the lazy dog";
+  const std::span<const std::uint8_t> fb{reinterpret_cast<const std::uint8_t*>(fox.data()), fox.size()};
+  CHECK(crc32(fb) == 0x414FA339u);
+  // Checksumming in two pieces gives the same as in one.
+  CHECK(crc32(fb.subspan(10), crc32(fb.first(10))) == 0x414FA339u);
+}
+
+TEST_CASE("the container round-trips every value bit for bit") {
+  const CheckpointData d = sample();
+  const auto bytes = encode_checkpoint(d);
+  const CheckpointData e = decode_checkpoint(bytes, "x");
+  CHECK(e.text == d.text);
+  CHECK(e.integers == d.integers);
+  REQUIRE(e.reals.size() == d.reals.size());
+  for (const auto& [name, v] : d.reals) {
+    const auto& w = e.reals.at(name);
+    REQUIRE(w.size() == v.size());
+    for (std::size_t k = 0; k < v.size(); ++k) CHECK(std::bit_cast<std::uint64_t>(w[k]) == std::bit_cast<std::uint64_t>(v[k]));
+  }
+  // The documented header: magic, version 1, reserved 0, payload length = size − 28.
+  CHECK(std::string(bytes.begin(), bytes.begin() + 8) == "KINSPHCK");
+  CHECK(bytes[8] == 1);
+  std::uint64_t payload = 0;
+  std::memcpy(&payload, bytes.data() + 16, 8);
+  CHECK(payload == bytes.size() - 28);
+}
+
+TEST_CASE("every truncation, every flipped byte, extra bytes and another version are refused") {
+  const auto bytes = encode_checkpoint(sample());
+  // Any prefix: shorter than header + checksum, or shorter than the header's payload length.
+  for (std::size_t n = 0; n < bytes.size(); ++n) expect_refused({bytes.data(), n}, "truncated");
+  // A single flipped bit anywhere: CRC-32 detects every 1-bit error; header bytes fail earlier.
+  for (std::size_t k = 0; k < bytes.size(); ++k) {
+    auto bad = bytes;
+    bad[k] ^= 0x10;
+    try {
+      (void)decode_checkpoint(bad, "damaged.ckpt");
+      FAIL("flipped byte " << k << " accepted");
+    } catch (const InvalidArgument& e) {
+      CHECK(e.parameter() == "checkpoint");
+    }
+  }
+  auto longer = bytes;
+  longer.push_back(0);
+  expect_refused(longer, "trailing bytes");
+  auto other_version = bytes;
+  other_version[8] = 2;
+  expect_refused(other_version, "format version 2");
+  auto not_ours = bytes;
+  not_ours[0] = 'X';
+  expect_refused(not_ours, "not a kinsph checkpoint");
+  auto flipped = bytes;
+  flipped[40] ^= 1;
+  expect_refused(flipped, "CRC-32");
+}
+
+TEST_CASE("a well-checksummed payload with bad records is refused, not half-read") {
+  // Build payloads by hand and give them a valid header and checksum, so only the record
+  // decoder stands between them and the caller.
+  auto wrap = [](std::vector<std::uint8_t> payload) {
+    std::vector<std::uint8_t> out(checkpoint_magic, checkpoint_magic + 8);
+    const std::uint32_t version = checkpoint_format_version, reserved = 0;
+    const std::uint64_t size = payload.size();
+    auto put = [&](const void* p, std::size_t n) {
+      out.insert(out.end(), static_cast<const std::uint8_t*>(p), static_cast<const std::uint8_t*>(p) + n);
+    };
+    put(&version, 4);
+    put(&reserved, 4);
+    put(&size, 8);
+    out.insert(out.end(), payload.begin(), payload.end());
+    const std::uint32_t crc = crc32(out);
+    put(&crc, 4);
+    return out;
+  };
+  auto record = [](std::uint8_t kind, const std::string& name, std::uint64_t count, std::size_t data_bytes) {
+    std::vector<std::uint8_t> r{kind};
+    const auto n = static_cast<std::uint32_t>(name.size());
+    r.insert(r.end(), reinterpret_cast<const std::uint8_t*>(&n), reinterpret_cast<const std::uint8_t*>(&n) + 4);
+    r.insert(r.end(), name.begin(), name.end());
+    r.insert(r.end(), reinterpret_cast<const std::uint8_t*>(&count), reinterpret_cast<const std::uint8_t*>(&count) + 8);
+    r.resize(r.size() + data_bytes, 0);
+    return r;
+  };
+  expect_refused(wrap(record(2, "a", 3, 16)), "runs past the end");           // 3 doubles, 2 present
+  expect_refused(wrap(record(2, "a", std::uint64_t{1} << 62, 0)), "impossible size");  // count·8 overflows
+  expect_refused(wrap(record(9, "a", 0, 0)), "unknown kind 9");
+  expect_refused(wrap(record(1, "", 0, 0)), "empty name");
+  auto twice = record(1, "a", 1, 1);
+  const auto again = record(1, "a", 1, 1);
+  twice.insert(twice.end(), again.begin(), again.end());
+  expect_refused(wrap(twice), "appears twice");
+  auto cut_name = record(1, "abc", 0, 0);
+  cut_name.resize(7);  // kind + length + 2 of the 3 name bytes
+  expect_refused(wrap(cut_name), "runs past the end");
+  // And the well-formed record decodes.
+  CHECK(decode_checkpoint(wrap(record(3, "n", 1, 8)), "ok").integers.at("n") == std::vector<std::uint64_t>{0});
+}
+
+TEST_CASE("an interrupted atomic write leaves the previous file intact") {
+  const std::string path = scratch("atomic.ckpt");
+  CheckpointData first = sample();
+  first.text["which"] = "first";
+  write_checkpoint(path, first);
+  CheckpointData second = sample();
+  second.text["which"] = "second";
+  second.reals["big"] = std::vector<double>(10000, 1.0);
+  struct Interrupted {};
+  bool partial_seen = false;
+  try {
+    write_checkpoint(path, second, [&](const std::string& tmp) {
+      // Half of the new file is on disk beside the old one, and the old one still reads.
+      partial_seen = std::filesystem::file_size(tmp) == encode_checkpoint(second).size() / 2;
+      CHECK(read_checkpoint(path).text.at("which") == "first");
+      throw Interrupted{};
+    });
+  } catch (const Interrupted&) {
+  }
+  CHECK(partial_seen);
+  CHECK(read_checkpoint(path).text.at("which") == "first");
+  // The torn temporary file itself is refused.
+  CHECK_THROWS_AS(read_checkpoint(path + ".tmp"), InvalidArgument);
+  write_checkpoint(path, second);
+  CHECK(read_checkpoint(path).text.at("which") == "second");
+  CHECK_THROWS_AS(read_checkpoint(scratch("missing.ckpt")), InvalidArgument);
+}
+
+TEST_CASE("an SPH restart continues bitwise for every integrator") {
+  struct Case {
+    IntegratorKind integrator;
+    PilotWidths pilot;
+    WidthMode width;
+  };
+  for (const Case c : {Case{IntegratorKind::euler, PilotWidths::fixed, WidthMode::adaptive},
+                       Case{IntegratorKind::heun, PilotWidths::previous, WidthMode::adaptive},
+                       Case{IntegratorKind::rk4, PilotWidths::fixed, WidthMode::fixed},
+                       Case{IntegratorKind::adaptive, PilotWidths::fixed, WidthMode::adaptive}}) {
+    CAPTURE(to_string(c.integrator));
+    SphOptions o = small_options(c.integrator, c.pilot);
+    o.width = c.width;
+    const DoiModel model{6.0, Flow::elongation(1.5)};
+    SphSolver original(model, o);
+    original.on_warning = {};
+    original.advance_to(0.05);
+    const std::string path = scratch("sph.ckpt");
+    CheckpointData data;
+    put_sph_state(original, data);
+    write_checkpoint(path, data);
+
+    SphSolver restarted(model, o);
+    restarted.on_warning = {};
+    restore_sph_state(restarted, read_checkpoint(path));
+    require_same_state(original, restarted);
+    // Adaptive: the FSAL rates and the next step size travel too, or the next step would differ.
+    for (double t : {0.07, 0.1}) {
+      original.advance_to(t);
+      restarted.advance_to(t);
+    }
+    require_same_state(original, restarted);
+  }
+}
+
+TEST_CASE("a checkpoint of other options or a damaged state is refused") {
+  const DoiModel model{6.0, Flow::elongation(1.5)};
+  SphOptions o = small_options(IntegratorKind::euler);
+  SphSolver solver(model, o);
+  CheckpointData data;
+  put_sph_state(solver, data);
+
+  SphOptions other = o;
+  other.dt = 0.02;
+  SphSolver different(model, other);
+  try {
+    restore_sph_state(different, data);
+    FAIL("restored into a solver with another dt");
+  } catch (const InvalidArgument& e) {
+    CHECK(e.parameter() == "checkpoint");
+    CHECK(std::string(e.what()).find("dt=") != std::string::npos);
+  }
+  SphSolver other_model({6.0, Flow::shear(1.5)}, o);
+  CHECK_THROWS_AS(restore_sph_state(other_model, data), InvalidArgument);
+
+  auto broken = data;
+  broken.reals["sph.store.x"][3] = 2.0;  // off the sphere
+  try {
+    restore_sph_state(solver, broken);
+    FAIL("restored an off-sphere position");
+  } catch (const InvalidArgument& e) {
+    CHECK(e.parameter().find("state.store") == 0);
+  }
+  auto missing = data;
+  missing.reals.erase("sph.rates.0.x");
+  CHECK_THROWS_AS(restore_sph_state(solver, missing), InvalidArgument);
+  auto short_array = data;
+  short_array.reals["sph.store.h"].pop_back();
+  CHECK_THROWS_AS(restore_sph_state(solver, short_array), InvalidArgument);
+  auto repeated_id = data;
+  repeated_id.integers["sph.store.id"][1] = repeated_id.integers["sph.store.id"][0];
+  CHECK_THROWS_AS(restore_sph_state(solver, repeated_id), InvalidArgument);
+  // A refused restore leaves the solver as it was.
+  CHECK(solver.time() == 0.0);
+  CHECK(solver.particles().x[3] == data.reals["sph.store.x"][3]);
+}
