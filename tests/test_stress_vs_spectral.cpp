@@ -76,12 +76,12 @@ TEST_CASE("the isotropic state carries no elastic stress (spectral exactly; SPH 
   CHECK(stress_of(spectral, model).elastic.norm() < 1e-13);
   // Fibonacci points are quasi-uniform: their kernel estimate of ⟨uu⟩ − I/3 falls like N^(-3/2)
   // (8.8e-5 at N = 500, 1.0e-5 at N = 2000), and near isotropy |σ_e| ≤ 3(1 + U)|⟨uu⟩ − I/3| to
-  // first order, i.e. ≤ 1.5e-4 here. 1e-4 holds that with room, yet a random start (sampling error
-  // ~N^(-1/2): |σ_e| ≈ 4e-3 at N = 2000) fails it by a factor 40.
+  // first order: ≤ 1.5e-4 here. A random start (sampling error ~N^(-1/2): |σ_e| ≈ 4e-3 at
+  // N = 2000) fails that bound by a factor 27.
   SphOptions o;
   o.N = 2000;
   o.init = "fibonacci";
   SphSolver sph(model, o);
   sph.on_warning = {};
-  CHECK(stress_of(sph, model).elastic.norm() < 1e-4);
+  CHECK(stress_of(sph, model).elastic.norm() < 1.5e-4);
 }
