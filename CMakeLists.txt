@@ -15,6 +15,7 @@ option(KINSPH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer
 option(KINSPH_BUILD_TESTS "Build the doctest suite" ON)
 option(KINSPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(KINSPH_BUILD_TOOLS "Build the kinsph command" ON)
+option(KINSPH_FUZZ "Build the libFuzzer targets of tools/fuzz (clang only)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -52,6 +53,9 @@ if(KINSPH_BUILD_TESTS)
 endif()
 if(KINSPH_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(KINSPH_FUZZ)
+  add_subdirectory(tools/fuzz)
 endif()
 
 # ---- install and package export: find_package(kinsph) + kinsph::kinsph ----
