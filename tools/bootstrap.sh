@@ -6,7 +6,8 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="${KINSPH_BUILD_DIR:-$here/build}"
 packages=(build-essential cmake libeigen3-dev libtbb-dev libbenchmark-dev doctest-dev
-          libtomlplusplus-dev gnuplot-nox)
+          libtomlplusplus-dev gnuplot-nox
+          clang libclang-rt-14-dev libomp-14-dev)  # fuzzing and sanitizer builds (.ci/run, docs/robustness.md)
 
 install_missing() {
   local missing=()
