@@ -1,0 +1,202 @@
+// kinsph couette: start-up of plane Couette flow with a material point (SPH, spectral or BD) at
+// every node across the gap (core/couette/couette_solver.hpp, docs/couette.md). Writes the
+// velocity profile (faces) and the stress profile (nodes) at every output time as CSV, a JSON
+// summary, and a PNG of both profiles through gnuplot.
+#include <omp.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+
+#include "core/couette/couette_solver.hpp"
+#include "core/couette/ensemble_microstructure.hpp"
+#include "core/driver/sph_solver.hpp"
+#include "core/errors.hpp"
+#include "tools/commands.hpp"
+#include "tools/run_output.hpp"
+#include "tools/solver_factory.hpp"
+
+namespace kinsph::cli {
+
+namespace {
+
+struct Profiles {
+  std::vector<double> t;
+  std::vector<std::vector<double>> v, sigma;  // per output time: faces, nodes
+};
+
+void write_gnuplot_png(const std::string& png, const std::vector<double>& y_faces, const std::vector<double>& y_cells,
+                       const Profiles& p, const std::string& title) {
+  const std::string script = png + ".gp";
+  std::ofstream gp(script);
+  if (!gp) throw UsageError{"option --png: cannot write '" + script + "'"};
+  gp.precision(10);
+  // Inline data blocks: the script alone reproduces the picture.
+  gp << "$V << EOD\n";
+  for (std::size_t k = 0; k < p.t.size(); ++k) {
+    for (std::size_t i = 0; i < y_faces.size(); ++i) gp << y_faces[i] << ' ' << p.v[k][i] << '\n';
+    gp << "\n\n";
+  }
+  gp << "EOD\n$S << EOD\n";
+  for (std::size_t k = 0; k < p.t.size(); ++k) {
+    for (std::size_t i = 0; i < y_cells.size(); ++i) gp << y_cells[i] << ' ' << p.sigma[k][i] << '\n';
+    gp << "\n\n";
+  }
+  gp << "EOD\n";
+  gp << "set terminal pngcairo size 1200,520 font ',11'\nset output '" << png << "'\n";
+  gp << "set multiplot layout 1,2 title \"" << title << "\"\n";
+  gp << "set key outside right title 't'\nset grid\nunset colorbox\n";
+  gp << "array T[" << p.t.size() << "]\n";
+  for (std::size_t k = 0; k < p.t.size(); ++k) gp << "T[" << k + 1 << "] = " << p.t[k] << '\n';
+  gp << "set xlabel 'v_x / (d D_r)'\nset ylabel 'y / d'\n";
+  gp << "plot for [k=0:" << p.t.size() - 1 << "] $V index k using 2:1 with linespoints pt 7 ps 0.5 lc palette frac "
+     << "(k/" << std::max<std::size_t>(1, p.t.size() - 1) << ".0) title sprintf('%g', T[k+1])\n";
+  gp << "set xlabel 'polymer shear stress {/Symbol s}_{xy} / ({/Symbol n}kT)'\n";
+  gp << "plot for [k=0:" << p.t.size() - 1 << "] $S index k using 2:1 with linespoints pt 7 ps 0.5 lc palette frac "
+     << "(k/" << std::max<std::size_t>(1, p.t.size() - 1) << ".0) title sprintf('%g', T[k+1])\n";
+  gp << "unset multiplot\n";
+  gp.close();
+  const std::string cmd = "gnuplot '" + script + "' 2>&1";
+  if (std::system(cmd.c_str()) != 0)
+    std::cerr << "kinsph: warning: gnuplot failed or is missing; the plot script is " << script << '\n';
+}
+
+}  // namespace
+
+int couette_command(int argc, char** argv) {
+  auto names = solver_option_names();
+  for (const char* n : {"flow", "kappa", "Pe"}) names.erase(n);
+  names.insert({"nodes", "Re", "beta", "V", "macro-dt", "start", "seeds", "png"});
+  Options o(names, {"quiet"});
+  o.parse(argc, argv, 2);
+  const std::string method = o.choice("method", "sph", {"sph", "spectral", "bd"});
+  // The gap's defaults: the paper's shear case (U = 4) at nominal Pe 4, elastic enough to show.
+  for (const auto& [k, v] : std::vector<std::pair<const char*, const char*>>{
+           {"U", "4"}, {"t-end", "4"}, {"every", "0.25"}, {"dt", method == "bd" ? "0.002" : "0.025"},
+           {"integrator", "euler"}, {"N", method == "bd" ? "20000" : "300"}, {"H", "0.5"}, {"L", "16"}})
+    o.set_default(k, v);
+  apply_defaults(o, method);
+  const bool quiet = o.flag("quiet");
+  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1, 1, 1024)));
+
+  CouetteOptions c;
+  const auto nodes = static_cast<std::size_t>(o.integer("nodes", 16, 1, 100000));
+  c.Re = o.real("Re", 1.0, 0.0, 1e9, true, false, "a finite number in (0, 1e9]");
+  c.beta = o.real("beta", 0.2, 0.0, 1.0, true, false, "a number in (0, 1]");
+  c.wall_velocity = o.real("V", 4.0, -1e4, 1e4, false, false, "a finite number in [-1e4, 1e4]");
+  c.dt = o.real("macro-dt", 0.05, 0.0, 1e6, true, false, "a finite number in (0, 1e6]");
+  c.start = o.choice("start", "rest", {"rest", "linear"}) == "rest" ? CouetteStart::rest : CouetteStart::linear;
+  const bool distinct = o.choice("seeds", "distinct", {"distinct", "shared"}) == "distinct";
+  const double t_end = o.real("t-end", 4, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
+  const double every = o.real("every", 0.25, 0.0, 1e9, true, false, "a finite number in (0, 1e9]");
+  const double U = o.real("U", 4, 0.0, 1e6, false, false, "a finite number in [0, 1e6]");
+  const auto seed = o.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max());
+
+  // One warning for the whole gap, not one per node.
+  auto warned = std::make_shared<std::atomic<bool>>(false);
+  SolverFactory make = [&, warned](const DoiModel& model, std::size_t node) {
+    Options per_node = o;
+    if (distinct) per_node.set("seed", std::to_string(seed + static_cast<std::int64_t>(node)));
+    auto solver = make_solver(per_node, model, method);
+    if (auto* sph = dynamic_cast<SphSolver*>(solver.get()))
+      sph->on_warning = [warned](const std::string& m) {
+        if (!warned->exchange(true)) std::cerr << "kinsph: warning: " << m << " (first node to warn; others silent)\n";
+      };
+    return solver;
+  };
+  std::unique_ptr<EnsembleMicrostructure> micro;
+  std::unique_ptr<CouetteSolver> gap;
+  try {
+    micro = std::make_unique<EnsembleMicrostructure>(nodes, U, make);
+    gap = std::make_unique<CouetteSolver>(c, *micro);
+  } catch (const InvalidArgument& e) {
+    throw UsageError{"option --" + e.parameter() + ": " + e.what()};
+  }
+
+  const std::string prefix = o.text("out", "couette");
+  std::ofstream vel(prefix + "_velocity.csv"), str(prefix + "_stress.csv");
+  if (!vel || !str) throw UsageError{"option --out: cannot open '" + prefix + "_velocity.csv' / '_stress.csv' for writing"};
+  vel.precision(15);
+  str.precision(15);
+  vel << "t,y,v\n";
+  str << "t,y,shear_rate,sigma_xy,sigma_v_xy,N1,N2,tau_total,S\n";
+  const auto y_faces = gap->face_positions(), y_cells = gap->cell_positions();
+  Profiles profiles;
+  auto observe = [&] {
+    const auto v = gap->velocity();
+    for (std::size_t i = 0; i < v.size(); ++i) vel << gap->time() << ',' << y_faces[i] << ',' << v[i] << '\n';
+    const auto tau = gap->total_shear_stress();
+    const auto s = gap->stresses();
+    for (std::size_t n = 0; n < s.size(); ++n) {
+      const Eigen::Matrix3d sig = s[n].total();
+      // Micro axes: y is the flow direction, x the gradient, z the vorticity axis.
+      str << gap->time() << ',' << y_cells[n] << ',' << gap->shear_rates()[n] << ',' << sig(0, 1) << ','
+          << s[n].viscous(0, 1) << ',' << sig(1, 1) - sig(0, 0) << ',' << sig(0, 0) - sig(2, 2) << ',' << tau[n] << ','
+          << scalar_order_parameter(micro->ensemble().local(n).second_moment()) << '\n';
+    }
+    vel.flush();
+    str.flush();
+    profiles.t.push_back(gap->time());
+    profiles.v.push_back(v);
+    profiles.sigma.push_back(gap->polymer_shear_stress());
+  };
+
+  const auto start = std::chrono::steady_clock::now();
+  RunSummary summary;
+  summary.method = "couette/" + method;
+  summary.parameters = resolved_parameters(o);
+  int status = 0;
+  try {
+    observe();
+    for (std::uint64_t k = 1;; ++k) {
+      double target = static_cast<double>(k) * every;
+      if (target > t_end - 1e-12 * every) target = t_end;
+      if (target <= gap->time()) break;
+      gap->advance_to(target);
+      observe();
+      if (!quiet && isatty(2))
+        std::fprintf(stderr, "\rt = %.3g / %.3g", gap->time(), t_end);
+      if (target == t_end) break;
+    }
+  } catch (const RuntimeFailure& e) {
+    summary.status = "failed";
+    summary.error = e.what();
+    status = 1;
+  }
+  if (!quiet && isatty(2)) std::fputc('\n', stderr);
+  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.t_final = gap->time();
+  summary.steps = micro->ensemble().total_steps();
+  summary.N = method == "spectral" ? 0 : static_cast<std::size_t>(o.integer("N", 0, 0, std::int64_t{1} << 31));
+  const auto tau = gap->total_shear_stress();
+  summary.extra = {{"nodes", static_cast<double>(nodes)},
+                   {"macro_steps", static_cast<double>(gap->steps())},
+                   {"wall_shear_stress_bottom", tau.front()},
+                   {"wall_shear_stress_top", tau.back()},
+                   {"v_mid", gap->velocity()[nodes / 2]}};
+  if (o.given("summary")) write_summary_json(o.text("summary", ""), summary);
+  if (o.given("png") && !profiles.t.empty()) {
+    char title[200];
+    std::snprintf(title, sizeof title, "Couette start-up, %s nodes: U = %g, V = %g, Re = %g, beta = %g, %zu nodes",
+                  method.c_str(), U, c.wall_velocity, c.Re, c.beta, nodes);
+    write_gnuplot_png(o.text("png", ""), y_faces, y_cells, profiles, title);
+  }
+  if (status != 0) {
+    std::cerr << "kinsph: error: " << summary.error << '\n';
+    return status;
+  }
+  if (!quiet)
+    std::printf("couette/%s  nodes=%zu  t=%g  macro steps=%llu  wall=%.3fs  tau_wall=%.6f  v(mid)=%.6f\n",
+                method.c_str(), nodes, gap->time(), static_cast<unsigned long long>(gap->steps()),
+                summary.wall_seconds, tau.back(), gap->velocity()[nodes / 2]);
+  return 0;
+}
+
+}  // namespace kinsph::cli
