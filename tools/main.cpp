@@ -25,6 +25,10 @@ const char* kUsage =
     "  kinsph reproduce fig4|fig5|...|fig12|all [--out-dir DIR] [--threads N]   (the paper's figures: CSV + PNG)\n"
     "  kinsph converge [run options] [--quantity S|uu_xx|uu_xy|...] [--target 0.005] [--max-N 20000]\n"
     "                  [--oracle-L 32] [--out levels.csv]   (N2 = 2^(9/4) N1, H ~ N^(-1/9), error ~ 3.4 (q1 - q2))\n"
+    "  kinsph couette [--method sph|spectral|bd] [--nodes 16] [--Re 1] [--beta 0.2] [--V 4] [--U 4]\n"
+    "                 [--macro-dt 0.05] [--start rest|linear] [--seeds distinct|shared] [method options]\n"
+    "                 [--t-end 4] [--every 0.25] [--out PREFIX] [--png profiles.png] [--summary s.json]\n"
+    "                 (start-up of plane Couette flow, a material point at every node; docs/couette.md)\n"
     "With no options, `kinsph run` runs the paper's Fig. 5 case and prints S beside the exact value.\n";
 }
 
@@ -36,11 +40,12 @@ int main(int argc, char** argv) {
     if (std::strcmp(cmd, "compare") == 0) return kinsph::cli::compare_command(argc, argv);
     if (std::strcmp(cmd, "reproduce") == 0) return kinsph::cli::reproduce_command(argc, argv);
     if (std::strcmp(cmd, "converge") == 0) return kinsph::cli::converge_command(argc, argv);
+    if (std::strcmp(cmd, "couette") == 0) return kinsph::cli::couette_command(argc, argv);
     if (std::strcmp(cmd, "help") == 0 || std::strcmp(cmd, "--help") == 0 || std::strcmp(cmd, "-h") == 0) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-    std::cerr << "kinsph: error: unknown command '" << cmd << "' (allowed: run, exact, compare, reproduce, converge, help)\n";
+    std::cerr << "kinsph: error: unknown command '" << cmd << "' (allowed: run, exact, compare, reproduce, converge, couette, help)\n";
     return 2;
   } catch (const kinsph::cli::UsageError& e) {
     std::cerr << "kinsph: error: " << e.message << '\n';
