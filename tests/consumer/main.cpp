@@ -1,14 +1,18 @@
-// An outside project: links kinsph::kinsph found through find_package and uses it.
+// An outside project: links kinsph::kinsph found through find_package and runs a short SPH case.
 #include <kinsph.hpp>
 
 #include <cmath>
 #include <cstdio>
 
 int main() {
-  kinsph::ParticleStore store(3);
-  store.set_uniform_width(0.5);
-  const Eigen::Matrix3d k = kinsph::Flow::elongation(2.0).kappa(0.0);
-  if (store.size() != 3 || std::abs(k.trace()) > 0) return 1;
-  std::puts("consumer linked kinsph");
-  return 0;
+  kinsph::SphOptions options;
+  options.N = 100;
+  kinsph::SphSolver sph({7.5, kinsph::Flow::elongation(2.0)}, options);
+  sph.on_warning = {};
+  sph.advance_to(0.3);
+  const double S = kinsph::scalar_order_parameter(sph.second_moment());
+  const double exact = kinsph::elongation_steady_state(7.5, 2.0).S;
+  std::printf("consumer: S(0.3) = %.6f (exact steady %.6f)\n", S, exact);
+  // From an isotropic start S grows toward the steady value; it must be finite and below it.
+  return std::isfinite(S) && S > 0.0 && S < exact ? 0 : 1;
 }
