@@ -71,7 +71,10 @@ void BrownianSolver::step(double h) {
   double* x = x_.data();
   double* y = y_.data();
   double* z = z_.data();
-#pragma omp parallel for schedule(static)
+  // Blocks are handed out dynamically, a few at a time: a thread the OS has descheduled (a
+  // shared machine) then holds back only its current chunk, not half the rods. Which thread
+  // takes a block never changes its result, and the block sums are added in block order.
+#pragma omp parallel for schedule(dynamic, 2)
   for (std::ptrdiff_t b = 0; b < blocks; ++b) {
     const std::size_t lo = static_cast<std::size_t>(b) * bd::rods_per_block;
     const std::size_t count = std::min(bd::rods_per_block, n - lo);
