@@ -16,6 +16,7 @@ option(KINSPH_BUILD_TESTS "Build the doctest suite" ON)
 option(KINSPH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(KINSPH_BUILD_TOOLS "Build the kinsph command" ON)
 option(KINSPH_FUZZ "Build the libFuzzer targets of tools/fuzz (clang only)" OFF)
+option(KINSPH_MPI "Build the MPI layer (core/mpi, header-only: target kinsph::mpi) and its mpirun tests" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -43,6 +44,14 @@ target_include_directories(kinsph PUBLIC
 target_link_libraries(kinsph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX TBB::tbb
                              PRIVATE $<BUILD_INTERFACE:kinsph_warnings>)
 target_compile_features(kinsph PUBLIC cxx_std_20)
+
+# The MPI layer is header-only, so the core library itself never depends on MPI.
+if(KINSPH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  add_library(kinsph_mpi INTERFACE)
+  add_library(kinsph::mpi ALIAS kinsph_mpi)
+  target_link_libraries(kinsph_mpi INTERFACE kinsph MPI::MPI_CXX)
+endif()
 
 if(KINSPH_BUILD_TOOLS)
   add_subdirectory(tools)
