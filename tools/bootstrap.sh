@@ -7,7 +7,8 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="${KINSPH_BUILD_DIR:-$here/build}"
 packages=(build-essential cmake libeigen3-dev libtbb-dev libbenchmark-dev doctest-dev
           libtomlplusplus-dev gnuplot-nox
-          clang libclang-rt-14-dev libomp-14-dev)  # fuzzing and sanitizer builds (.ci/run, docs/robustness.md)
+          clang libclang-rt-14-dev libomp-14-dev  # fuzzing and sanitizer builds (.ci/run, docs/robustness.md)
+          libopenmpi-dev openmpi-bin)             # the optional MPI layer (-DKINSPH_MPI=ON, core/mpi)
 
 install_missing() {
   local missing=()
@@ -24,7 +25,9 @@ install_missing() {
 }
 
 configure_and_build() {
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@"
+  # KINSPH_CMAKE_ARGS: extra configure options, e.g. "-DKINSPH_MPI=ON" (as .ci/run sets).
+  # shellcheck disable=SC2086
+  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release ${KINSPH_CMAKE_ARGS:-} "$@"
   cmake --build "$build" -j"$(nproc)"
 }
 
