@@ -13,12 +13,14 @@
 #include "tools/run_checkpoint.hpp"
 #include "tools/run_output.hpp"
 #include "tools/solver_factory.hpp"
+#include "tools/vtk_writer.hpp"
 
 namespace kinsph::cli {
 
 int run_command(int argc, char** argv) {
   auto names = solver_option_names();
   for (const auto& name : checkpoint_option_names()) names.insert(name);
+  names.insert("vtk");
   Options o(names, {"quiet"});
   o.parse(argc, argv, 2);
   const auto restart = load_restart(o);  // the checkpoint's parameters become the options
@@ -62,6 +64,12 @@ int run_command(int argc, char** argv) {
       std::cerr << "kinsph: warning: --out " << path << " lacks the rows before the restart; starting it afresh\n";
     csv = std::make_unique<CsvObserver>(path, append);
     observers.add(csv.get());
+  }
+  std::unique_ptr<VtkObserver> vtk;  // DIR/particles_NNNN.vtk, one per output time
+  if (o.given("vtk")) {
+    if (method != "sph") throw UsageError{"option --vtk: writes SPH particles (allowed only with --method sph)"};
+    vtk = std::make_unique<VtkObserver>(o.text("vtk", ""));
+    observers.add(vtk.get());
   }
   std::unique_ptr<ProgressBar> bar;
   if (!quiet && isatty(STDERR_FILENO)) {
