@@ -104,6 +104,25 @@ TEST_CASE("Watson samples reproduce the exact <P2> within 5 standard errors, for
     CHECK(max_unit_defect(s) <= 1e-15);
     const P2Estimate e = sample_p2(s, axis, kappa);
     CHECK(std::abs(e.mean - watson_p2(kappa)) <= 5 * e.standard_error);
+    // Whole tensor (catches a wrong frame or a non-uniform azimuth): ⟨uu⟩ = α nn + β(I − nn),
+    // α = (1 + 2⟨P₂⟩)/3, β = (1 − α)/2; each component within 5 of its sample standard errors.
+    const double alpha = (1 + 2 * watson_p2(kappa)) / 3, beta = (1 - alpha) / 2;
+    const Eigen::Matrix3d exact = alpha * axis * axis.transpose() + beta * (Eigen::Matrix3d::Identity() - axis * axis.transpose());
+    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero(), sum_sq = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < N; ++i) {
+      const Eigen::Vector3d u(s.x[i], s.y[i], s.z[i]);
+      const Eigen::Matrix3d uu = u * u.transpose();
+      sum += uu;
+      sum_sq += uu.cwiseProduct(uu);
+      mean += u;
+    }
+    const Eigen::Matrix3d m = sum / double(N);
+    const Eigen::Matrix3d se = ((sum_sq / double(N) - m.cwiseProduct(m)) / double(N)).cwiseSqrt();
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) CHECK(std::abs(m(a, b) - exact(a, b)) <= 5 * se(a, b) + 1e-15);
+    // Fore-aft symmetry: ⟨u⟩ = 0, with Var(u_a) ≤ ⟨u_a²⟩ ≤ 1.
+    CHECK((mean / double(N)).cwiseAbs().maxCoeff() <= 5 / std::sqrt(double(N)));
   }
 }
 
