@@ -13,6 +13,8 @@ namespace {
 
 constexpr double series_limit = 50.0;  // |κ| up to which the power series are used
 constexpr double eps = std::numeric_limits<double>::epsilon();
+// A series stops once its term is below this fraction of the sum: it can no longer change it.
+constexpr double series_tolerance = 1e-19;
 
 void check_kappa(double kappa) {
   if (!std::isfinite(kappa)) throw_invalid("kappa", kappa, "a finite real number");
@@ -34,7 +36,7 @@ Moments prolate_series(double kappa) {
     m0 += term * q1;
     n2 += term * 2 * d * q1 * q3;
     n4 += term * 4 * d * (d - 1) * q1 * q3 * q5;
-    if (d > kappa && term * q1 <= 0.25 * eps * m0 * 1e-2) break;
+    if (d > kappa && term * q1 <= series_tolerance * m0) break;
     term *= kappa / (d + 1);
   }
   return {std::log(m0), n2 / m0, n4 / m0};
@@ -50,7 +52,7 @@ Moments oblate_series(double lambda) {
     m0 += term;
     n2 -= term * d / (2 * d + 3);
     n4 += term * 1.5 * d * (d - 1) / ((2 * d + 3) * (2 * d + 5));
-    if (d > lambda && term <= 0.25 * eps * m0 * 1e-2) break;
+    if (d > lambda && term <= series_tolerance * m0) break;
     term *= lambda / (d + 1) * (2 * d + 2) / (2 * d + 3);
   }
   return {-lambda + std::log(m0), n2 / m0, n4 / m0};
@@ -69,7 +71,7 @@ double dawson_asymptotic_factor(double kappa) {
     if (next >= term) break;
     term = next;
     sum += term;
-    if (term <= 0.25 * eps * sum * 1e-2) break;
+    if (term <= series_tolerance * sum) break;
   }
   return sum;
 }
