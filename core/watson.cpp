@@ -55,7 +55,10 @@ Moments oblate_series(double lambda) {
     if (d > lambda && term <= series_tolerance * m0) break;
     term *= lambda / (d + 1) * (2 * d + 2) / (2 * d + 3);
   }
-  return {-lambda + std::log(m0), n2 / m0, n4 / m0};
+  // The mass itself from its closed form: −λ + log m0 would cancel for large λ.
+  const double root = std::sqrt(lambda);
+  const double mass = lambda > 0.0 ? 0.5 * std::sqrt(std::numbers::pi) * std::erf(root) / root : 1.0;
+  return {std::log(mass), n2 / m0, n4 / m0};
 }
 
 // From ⟨t²⟩, ⟨t⁴⟩ (used only where P₂, P₄ are far from 0, so no digits are lost).
