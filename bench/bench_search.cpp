@@ -64,6 +64,21 @@ void BM_build(benchmark::State& state) {
   }
 }
 
+// Rebuild of a store the search has already sorted, as in time stepping where particles move
+// little per step: the permutation is then near the identity and the store's gather streams.
+template <class Search>
+void BM_rebuild(benchmark::State& state) {
+  ParticleStore s = watson_state(static_cast<std::size_t>(state.range(0)));
+  Search search;
+  search.build(s);
+  for (auto _ : state) {
+    search.build(s);
+    benchmark::ClobberMemory();
+  }
+  state.counters["particles_per_second"] =
+      benchmark::Counter(static_cast<double>(s.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
 // The visitor as a kernel sum uses it: OpenMP over queries at the particles, predicate per slot.
 template <class Search>
 void BM_query(benchmark::State& state) {
@@ -124,6 +139,8 @@ void sizes_up_to(benchmark::internal::Benchmark* b, long long largest) {
 BENCHMARK(BM_build<kinsph::BruteForceSearch>)->Apply([](auto* b) { sizes_up_to(b, 100000); });
 BENCHMARK(BM_build<kinsph::ProjectionSortSearch>)->Apply([](auto* b) { sizes_up_to(b, 1000000); });
 BENCHMARK(BM_build<kinsph::CellListSearch>)->Apply([](auto* b) { sizes_up_to(b, 1000000); });
+BENCHMARK(BM_rebuild<kinsph::ProjectionSortSearch>)->Apply([](auto* b) { sizes_up_to(b, 1000000); });
+BENCHMARK(BM_rebuild<kinsph::CellListSearch>)->Apply([](auto* b) { sizes_up_to(b, 1000000); });
 BENCHMARK(BM_query<kinsph::BruteForceSearch>)->Apply([](auto* b) { sizes_up_to(b, 100000); });
 BENCHMARK(BM_query<kinsph::ProjectionSortSearch>)->Apply([](auto* b) { sizes_up_to(b, 100000); });
 BENCHMARK(BM_query<ProjectionPerpendicular>)->Apply([](auto* b) { sizes_up_to(b, 100000); });

@@ -26,7 +26,9 @@ void collect_neighbours(const Search& search, const ParticleStore& store, Neighb
 
   out.offsets.assign(static_cast<std::size_t>(n) + 1, 0);
   std::uint64_t* offsets = out.offsets.data();
-#pragma omp parallel for schedule(dynamic, 256)
+  // Below ~1000 queries the work (well under a millisecond) is smaller than waking a team.
+  const bool threaded = n >= 1024;
+#pragma omp parallel for schedule(dynamic, 256) if (threaded)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const double ux = x[i], uy = y[i], uz = z[i];
     std::uint64_t count = 0;
@@ -45,7 +47,7 @@ void collect_neighbours(const Search& search, const ParticleStore& store, Neighb
   out.ghost.resize(offsets[n]);
   std::uint32_t* index = out.index.data();
   std::uint8_t* ghost = out.ghost.data();
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (threaded)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const double ux = x[i], uy = y[i], uz = z[i];
     std::uint64_t at = offsets[i];
