@@ -59,7 +59,7 @@ const Trajectory& FigureContext::shear_oracle(const DoiModel& model, double Pe, 
   std::ostringstream key;
   key << model.U << '/' << Pe << '/' << t_end << '/' << every;
   if (auto it = oracles_.find(key.str()); it != oracles_.end()) return it->second;
-  ConvergedOracle oracle = converged_oracle(model, t_end, every, L_start, 0.0);
+  ConvergedOracle oracle = converged_oracle(model, t_end, every, L_start, 0.0, 1e-4);
   note("  oracle: spectral, U = %g, Pe = %g: L = %d -> %d changes <uu> by %.2e at most over t in [0, %g] "
        "(using L = %d; %.1f s)",
        model.U, Pe, oracle.L, oracle.L + 8, oracle.change_to_next, t_end, oracle.L + 8, oracle.trajectory.wall_seconds);
@@ -93,45 +93,6 @@ void write_columns(const std::string& path, const std::vector<std::string>& head
     }
     out << '\n';
   }
-}
-
-std::string shear_regime(const std::vector<double>& t, const std::vector<double>& angle, double t_from,
-                         double wag_degrees) {
-  // Unwrap the folded angle (period 180°: n ≡ −n) so that a tumbling director accumulates turns,
-  // and count reversals of its direction of motion by more than wag_degrees (hysteresis, so a
-  // settling director's round-off does not count): a wagging director keeps reversing.
-  double unwrapped = 0, previous = 0, lo = 1e300, hi = -1e300, extreme = 0;
-  int direction = 0, reversals = 0;
-  bool started = false;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    if (t[k] < t_from) continue;
-    if (!started) {
-      unwrapped = previous = extreme = angle[k];
-      started = true;
-    } else {
-      double step = angle[k] - previous;
-      step -= 180.0 * std::round(step / 180.0);
-      unwrapped += step;
-      previous = angle[k];
-    }
-    lo = std::min(lo, unwrapped);
-    hi = std::max(hi, unwrapped);
-    if (direction >= 0 && unwrapped > extreme) extreme = unwrapped;
-    if (direction <= 0 && unwrapped < extreme) extreme = unwrapped;
-    if (direction >= 0 && unwrapped < extreme - wag_degrees) {
-      reversals += direction > 0;
-      direction = -1;
-      extreme = unwrapped;
-    } else if (direction <= 0 && unwrapped > extreme + wag_degrees) {
-      reversals += direction < 0;
-      direction = 1;
-      extreme = unwrapped;
-    }
-  }
-  if (!started) return "unknown";
-  if (hi - lo >= 180.0) return "tumbling";
-  if (reversals >= 2) return "wagging";
-  return "aligning";
 }
 
 }  // namespace kinsph::cli

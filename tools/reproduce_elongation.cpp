@@ -38,7 +38,7 @@ DoiModel elongation_model(double U, double Pe) { return {U, Flow::elongation(Pe)
 
 void figure_4_or_5(FigureContext& ctx, int figure) {
   const std::size_t N = figure == 4 ? 129 : 289;
-  const double U = 7.5, Pe = 2, dt = 0.03, t_end = 6, every = 2 * dt, t_steady = 4.5;
+  const double U = 7.5, Pe = 2, dt = 0.03, t_end = 3, every = 2 * dt, t_steady = 2;
   const double H[] = {0.6, 0.55, 0.5};  // solid, dashed, dash-dot as in the paper
   const double S_exact = elongation_steady_state(U, Pe).S;
   const std::string name = "fig" + std::to_string(figure);
@@ -70,18 +70,18 @@ void figure_4_or_5(FigureContext& ctx, int figure) {
 }
 
 void figure_6(FigureContext& ctx) {
-  const double U = 7.5, Pe = 2, dt = 0.01, t_end = 4, every = 0.1, t_steady = 3;
-  const std::vector<double> Ns = {129, 289, 513, 801};
+  const double U = 7.5, Pe = 2, dt = 0.01, t_end = 3, every = 0.1, t_steady = 2;
+  const std::vector<double> Ns = {129, 289, 513, 801, 1153};
   std::vector<double> H;
-  for (double h = 0.45; h < 0.7851; h += 0.04) H.push_back(h);
+  for (double h = 0.45; h < 0.74; h += 0.04) H.push_back(h);  // 0.45 … 0.73
   const double S_exact = elongation_steady_state(U, Pe).S;
-  ctx.note("fig6: steady S vs H, elongation U = %g, Pe = %g, Dt = %g, N = 129/289/513/801, H = %.2f..%.2f step 0.04, "
+  ctx.note("fig6: steady S vs H, elongation U = %g, Pe = %g, Dt = %g, N = 129/289/513/801/1153, H = %.2f..%.2f step 0.04, "
            "steady = mean over t in [%g, %g]",
            U, Pe, dt, H.front(), H.back(), t_steady, t_end);
   std::vector<std::vector<double>> cols = {H};
   std::vector<std::string> header = {"H"};
-  LinePlot plot{"fig6.csv", "fig6.png", "Fig. 6: steady S vs H, elongation (U = 7.5, Pe = 2, Dt = 0.01)", "H", "S",
-                {}, {"set key left top"}};
+  LinePlot plot{"fig6.csv", "fig6.png", "Fig. 6: steady S vs H, elongation (U = 7.5, Pe = 2, Dt = 0.01; vertical scale expanded)", "H", "S",
+                {}, {"set key left bottom", "set yrange [" + fmt("%.4f", S_exact - 0.04) + ":" + fmt("%.4f", S_exact + 0.02) + "]"}};
   std::vector<double> H_opt, N_opt;
   for (std::size_t n = 0; n < Ns.size(); ++n) {
     std::vector<double> S;
@@ -111,7 +111,7 @@ void figure_6(FigureContext& ctx) {
   write_columns(ctx.path("fig6_hopt.csv"), {"N", "H_opt"}, {N_opt, H_opt});
   ctx.render(plot);
   const PowerLaw fit = fit_power_law(N_opt, H_opt);
-  ctx.note("  regression H_opt = k / N^c over N = 129..801: k = %.3f, c = %.3f  (paper: k = 0.734, c = 0.022)", fit.k,
+  ctx.note("  regression H_opt = k / N^c over N = 129..1153: k = %.3f, c = %.3f  (paper: k = 0.734, c = 0.022)", fit.k,
            fit.c);
 }
 

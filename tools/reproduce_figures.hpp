@@ -48,10 +48,4 @@ void figure_9(FigureContext& ctx);                    // shear U 4, Pe 1: H ∝ 
 void figure_10_11(FigureContext& ctx, bool fixed, bool adaptive);  // shear U 8, Pe 21
 void figure_12(FigureContext& ctx);                   // shear U 8, Pe 100
 
-/// The shear regime of a director-angle history (degrees, folded to (−90, 90]): "tumbling"
-/// (the director turns through 180° or more in the window), "wagging" (it oscillates with a
-/// peak-to-peak swing above `wag_degrees`) or "aligning" (it settles). The window is t ≥ t_from.
-std::string shear_regime(const std::vector<double>& t, const std::vector<double>& angle_degrees, double t_from,
-                         double wag_degrees = 1.0);
-
 }  // namespace kinsph::cli

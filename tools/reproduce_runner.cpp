@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <numbers>
 
 #include "core/driver/sph_solver.hpp"
 #include "core/spectral/spectral_solver.hpp"
@@ -116,8 +115,11 @@ Trajectory run_spectral(const DoiModel& model, int L, double perturb, double t_e
 
 double max_difference(const Trajectory& a, const Trajectory& b, Quantity q) {
   double worst = 0;
-  for (std::size_t k = 0; k < std::min(a.uu.size(), b.uu.size()); ++k)
-    worst = std::max(worst, std::abs(quantity_of(a.uu[k], q) - quantity_of(b.uu[k], q)));
+  for (std::size_t k = 0; k < std::min(a.uu.size(), b.uu.size()); ++k) {
+    const double d = std::abs(quantity_of(a.uu[k], q) - quantity_of(b.uu[k], q));
+    if (std::isnan(d)) return d;  // a failed run is infinitely wrong, not perfect
+    worst = std::max(worst, d);
+  }
   return worst;
 }
 
@@ -125,7 +127,9 @@ double max_relative_difference(const Trajectory& a, const Trajectory& b, Quantit
   double worst = 0;
   for (std::size_t k = 0; k < std::min(a.uu.size(), b.uu.size()); ++k) {
     const double ref = quantity_of(b.uu[k], q);
-    worst = std::max(worst, std::abs(quantity_of(a.uu[k], q) - ref) / std::abs(ref));
+    const double d = std::abs(quantity_of(a.uu[k], q) - ref) / std::abs(ref);
+    if (std::isnan(d)) return d;
+    worst = std::max(worst, d);
   }
   return worst;
 }
@@ -142,14 +146,6 @@ ConvergedOracle converged_oracle(const DoiModel& model, double t_end, double eve
     if (change < tol || L + 16 > 64) return out;
     low = out.trajectory;
   }
-}
-
-double director_angle_degrees(const Eigen::Matrix3d& uu) {
-  const Eigen::Vector3d n = director(uu);
-  double a = std::atan2(n.y(), n.x()) * 180.0 / std::numbers::pi;
-  if (a > 90.0) a -= 180.0;
-  if (a <= -90.0) a += 180.0;
-  return a;
 }
 
 }  // namespace kinsph::cli

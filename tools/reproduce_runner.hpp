@@ -64,7 +64,4 @@ struct ConvergedOracle {
 ConvergedOracle converged_oracle(const DoiModel& model, double t_end, double every, int L_start, double perturb,
                                  double tol = 1e-5);
 
-/// The in-plane director angle atan2(n_y, n_x) in degrees, folded into (−90°, 90°] (n ≡ −n).
-double director_angle_degrees(const Eigen::Matrix3d& uu);
-
 }  // namespace kinsph::cli

@@ -6,6 +6,7 @@
 #include "tools/plot_gnuplot.hpp"
 #include "tools/plot_sphere.hpp"
 #include "tools/reproduce_figures.hpp"
+#include "tools/reproduce_regime.hpp"
 #include "tools/vtk_writer.hpp"
 
 namespace kinsph::cli {
@@ -25,7 +26,23 @@ struct ShearCase {
   double U, Pe, dt, t_end, every;
   int L_start;
   std::vector<ShearRun> runs;
+  IntegratorKind integrator = IntegratorKind::euler;
+  /// Whether the runs marked `converged` are held to 3% of the oracle (a failed run then fails).
+  bool gated = true;
 };
+
+/// The same runs (N, H, widths) with the time-stepping error removed: classical RK4 (order 4)
+/// at step `dt`, so what remains against the oracle is the SPH estimate's own error.
+ShearCase time_converged(ShearCase c, double dt) {
+  char suffix[96];
+  std::snprintf(suffix, sizeof suffix, " - RK4, Dt = %g", dt);
+  c.name += "_rk4";
+  c.title += suffix;
+  c.dt = dt;
+  c.integrator = IntegratorKind::rk4;
+  c.gated = true;
+  return c;
+}
 
 std::string run_label(const ShearRun& r) {
   char b[96];
@@ -78,8 +95,8 @@ struct ShearResult {
 ShearResult run_shear_case(FigureContext& ctx, const ShearCase& c, std::size_t snapshot_run = SIZE_MAX,
                            Observer* snapshots = nullptr) {
   const DoiModel model{c.U, Flow::shear(c.Pe)};
-  ctx.note("%s: shear U = %g, Pe = %g, Dt = %g, t in [0, %g], plotted <uu>_xx (x: gradient direction; paper <uu>_{1,1})",
-           c.name.c_str(), c.U, c.Pe, c.dt, c.t_end);
+  ctx.note("%s: shear U = %g, Pe = %g, %s, Dt = %g, t in [0, %g], plotted <uu>_xx (x: gradient direction; paper <uu>_{1,1})",
+           c.name.c_str(), c.U, c.Pe, c.integrator == IntegratorKind::euler ? "Euler (the paper's)" : "RK4", c.dt, c.t_end);
   ShearResult out;
   out.oracle = ctx.shear_oracle(model, c.Pe, c.t_end, c.every, c.L_start);
   double departure = 0;  // how far the oracle's <uu>_xx moves from its isotropic 1/3
@@ -90,13 +107,22 @@ ShearResult run_shear_case(FigureContext& ctx, const ShearCase& c, std::size_t s
   for (std::size_t k = 0; k < c.runs.size(); ++k) {
     const ShearRun& r = c.runs[k];
     SphOptions o = paper_sph_options(r.N, r.H, c.dt, r.width);
+    o.integrator = c.integrator;
+    const bool gated = r.converged && c.gated;
     Trajectory traj;
     try {
       traj = run_sph(model, o, c.t_end, c.every, k == snapshot_run ? snapshots : nullptr);
     } catch (const RuntimeFailure& e) {
-      ctx.check(false, "%s %s: the run failed: %s", c.name.c_str(), run_label(r).c_str(), e.what());
+      if (gated)
+        ctx.check(false, "%s %s: the run failed: %s", c.name.c_str(), run_label(r).c_str(), e.what());
+      else
+        ctx.note("  %s %s: DIVERGED: %s", c.name.c_str(), run_label(r).c_str(), e.what());
       traj.t = out.oracle.t;
       traj.uu.assign(out.oracle.t.size(), Eigen::Matrix3d::Constant(std::nan("")));
+      cols.push_back(quantity_series(traj, Quantity::uu_xx));
+      header.push_back("uu_xx_N" + std::to_string(r.N) + "_H" + std::to_string(r.H).substr(0, 5) + "_diverged");
+      out.runs.push_back(std::move(traj));
+      continue;
     }
     const double abs_err = max_difference(traj, out.oracle, Quantity::uu_xx);
     const double rel_err = max_relative_difference(traj, out.oracle, Quantity::uu_xx);
@@ -107,7 +133,7 @@ ShearResult run_shear_case(FigureContext& ctx, const ShearCase& c, std::size_t s
                   "departure from 1/3 (%.3f): %.1f%% [%.1f s]",
                   c.name.c_str(), run_label(r).c_str(), abs_err, 100 * rel_err, 100 * final_err, departure,
                   100 * abs_err / departure, traj.wall_seconds);
-    if (r.converged)
+    if (gated)
       ctx.check(rel_err <= 0.03, "%s (limit 3%%)", line);
     else
       ctx.note("  %s", line);
@@ -176,43 +202,62 @@ void figure_9(FigureContext& ctx) {
 void figure_10_11(FigureContext& ctx, bool fixed, bool adaptive) {
   const std::size_t Ns[] = {289, 513, 801, 1153};
   const int styles[] = {0, 4, 1, 2};  // solid, dotted, dashed, dash-dot as in the paper
-  std::vector<double> err_fixed, err_adaptive, counts;
+  // errors[pass][variant][k]: pass 0 fixed, 1 adaptive; variant 0 Euler (paper), 1 RK4.
+  std::vector<double> errors[2][2];
   for (int pass = 0; pass < 2; ++pass) {
     const bool is_fixed = pass == 0;
     if ((is_fixed && !fixed) || (!is_fixed && !adaptive)) continue;
-    ShearCase c{is_fixed ? "fig10" : "fig11",
-                is_fixed ? "Fig. 10: shear, fixed width H = 0.15 (U = 8, Pe = 21, Dt = 0.025)"
-                         : "Fig. 11: shear, adaptive width H = 0.354 (U = 8, Pe = 21, Dt = 0.025)",
-                8, 21, 0.025, 8, 0.05, 24, {}};
+    ShearCase paper{is_fixed ? "fig10" : "fig11",
+                    is_fixed ? "Fig. 10: shear, fixed width H = 0.15 (U = 8, Pe = 21, Dt = 0.025)"
+                             : "Fig. 11: shear, adaptive width H = 0.354 (U = 8, Pe = 21, Dt = 0.025)",
+                    8, 21, 0.025, 8, 0.05, 24, {}};
+    // At Pe Dt = 0.525 Euler's own error swamps the SPH error (see docs/reproduction.md): the
+    // paper's runs are shown as they are, and gated only once the time error is removed.
+    paper.gated = false;
     for (int k = 0; k < 4; ++k)
-      c.runs.push_back({Ns[k], is_fixed ? 0.15 : 0.354, is_fixed ? WidthMode::fixed : WidthMode::adaptive,
-                        simulation_style(styles[k]), !is_fixed && Ns[k] == 1153});
+      paper.runs.push_back({Ns[k], is_fixed ? 0.15 : 0.354, is_fixed ? WidthMode::fixed : WidthMode::adaptive,
+                            simulation_style(styles[k]), !is_fixed && Ns[k] == 1153});
+    const ShearCase rk4 = time_converged(paper, paper.dt);
     SphereSnapshots snapshots(ctx, "fig11_sphere", {0, 0.5, 2, 8});
-    const ShearResult result = run_shear_case(ctx, c, is_fixed ? SIZE_MAX : 2, &snapshots);
-    auto& errors = is_fixed ? err_fixed : err_adaptive;
-    for (const auto& traj : result.runs) errors.push_back(max_difference(traj, result.oracle, Quantity::uu_xx));
-    if (!is_fixed) {
-      snapshots.render("fig11_sphere.png");
-      director_history(ctx, "fig11_director", c, result.oracle, result.runs.back(), c.runs.back());
+    for (int variant = 0; variant < 2; ++variant) {
+      const ShearCase& c = variant == 0 ? paper : rk4;
+      const bool pictures = !is_fixed && variant == 1;
+      const ShearResult result = run_shear_case(ctx, c, pictures ? 2 : SIZE_MAX, &snapshots);
+      for (const auto& traj : result.runs)
+        errors[pass][variant].push_back(max_difference(traj, result.oracle, Quantity::uu_xx));
+      if (pictures) {
+        snapshots.render("fig11_sphere.png");
+        director_history(ctx, "fig11_director", c, result.oracle, result.runs.back(), c.runs.back());
+      }
     }
   }
   if (!(fixed && adaptive)) return;
+  std::vector<double> counts;
   for (std::size_t N : Ns) counts.push_back(static_cast<double>(N));
   ctx.note("fig10 vs fig11: max over t of |<uu>_xx - oracle| against N:");
-  for (int k = 0; k < 4; ++k) ctx.note("  N = %4zu   fixed H = 0.15: %.4f   adaptive H = 0.354: %.4f", Ns[k], err_fixed[k], err_adaptive[k]);
-  // Converging means the error falls as N grows; the adaptive error at N = 1153 must also be
-  // well below the fixed one (the paper: fixed "has still not converged" above 1000 points).
-  ctx.check(err_adaptive[3] < err_adaptive[0] && err_adaptive[3] < 0.5 * err_fixed[3],
-            "fig10/11: adaptive error falls from %.4f (N = 289) to %.4f (N = 1153), below half the fixed-width error %.4f "
-            "at N = 1153",
-            err_adaptive[0], err_adaptive[3], err_fixed[3]);
-  write_columns(ctx.path("fig10_11_errors.csv"), {"N", "max_err_fixed_H0.15", "max_err_adaptive_H0.354"},
-                {counts, err_fixed, err_adaptive});
+  ctx.note("     N   fixed H=0.15 Euler   adaptive H=0.354 Euler   fixed H=0.15 RK4   adaptive H=0.354 RK4");
+  for (int k = 0; k < 4; ++k)
+    ctx.note("  %4zu   %18.4f   %22.4f   %16.4f   %20.4f", Ns[k], errors[0][0][k], errors[1][0][k], errors[0][1][k],
+             errors[1][1][k]);
+  // Converging: the adaptive error falls with N and ends well below the fixed-width one (the
+  // paper: fixed H = 0.15 "has still not converged" above 1000 points). Judged on the RK4 runs,
+  // where the SPH error is not hidden under Euler's.
+  const auto& fa = errors[0][1];
+  const auto& aa = errors[1][1];
+  ctx.check(aa[3] < aa[0] && aa[3] < 0.5 * fa[3],
+            "fig10/11 (RK4): adaptive error falls from %.4f (N = 289) to %.4f (N = 1153), below half the fixed-width "
+            "error %.4f at N = 1153",
+            aa[0], aa[3], fa[3]);
+  write_columns(ctx.path("fig10_11_errors.csv"),
+                {"N", "err_fixed_euler", "err_adaptive_euler", "err_fixed_rk4", "err_adaptive_rk4"},
+                {counts, errors[0][0], errors[1][0], errors[0][1], errors[1][1]});
   LinePlot plot{"fig10_11_errors.csv", "fig10_11_errors.png",
-                "Figs. 10 vs 11: error against the oracle, U = 8, Pe = 21", "N (particles)",
+                "Figs. 10 vs 11: error against the oracle, U = 8, Pe = 21, Dt = 0.025", "N (particles)",
                 "max_t |<uu>_{xx} - oracle|",
-                {{"fixed width H = 0.15 (Fig. 10)", 2, "linespoints lw 2 pt 7 lc rgb '#d62728'"},
-                 {"adaptive H = 0.354 (Fig. 11)", 3, "linespoints lw 2 pt 5 lc rgb '#1f77b4'"}},
+                {{"fixed H = 0.15, Euler (Fig. 10)", 2, "linespoints lw 2 dt 2 pt 6 lc rgb '#d62728'"},
+                 {"adaptive H = 0.354, Euler (Fig. 11)", 3, "linespoints lw 2 dt 2 pt 4 lc rgb '#1f77b4'"},
+                 {"fixed H = 0.15, RK4", 4, "linespoints lw 2 pt 7 lc rgb '#d62728'"},
+                 {"adaptive H = 0.354, RK4", 5, "linespoints lw 2 pt 5 lc rgb '#1f77b4'"}},
                 {"set logscale xy", "set key left bottom", "set xtics (289, 513, 801, 1153)"}};
   ctx.render(plot);
 }
@@ -224,8 +269,13 @@ void figure_12(FigureContext& ctx) {
                {500, 0.25, WidthMode::adaptive, "lines lw 2 dt (4,4) lc rgb '#2ca02c'", false},
                {1000, 0.25, WidthMode::adaptive, "lines lw 2 dt (12,6) lc rgb '#9467bd'", false},
                {1500, 0.25, WidthMode::adaptive, simulation_style(2), true}}};
-  const ShearResult result = run_shear_case(ctx, c);
-  director_history(ctx, "fig12_director", c, result.oracle, result.runs.back(), c.runs.back());
+  // Pe Dt = 2.5: an Euler step turns a rod by up to ~2.5 rad, which the driver's divergence guard
+  // refuses (it is shown, not gated); RK4 at Dt/4 is the time-converged reference.
+  c.gated = false;
+  run_shear_case(ctx, c);
+  const ShearCase rk4 = time_converged(c, c.dt / 4);
+  const ShearResult result = run_shear_case(ctx, rk4);
+  director_history(ctx, "fig12_director", rk4, result.oracle, result.runs.back(), rk4.runs.back());
 }
 
 }  // namespace kinsph::cli

@@ -1,0 +1,20 @@
+#pragma once
+// Naming the shear-flow regime from the director's history in the shear plane.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+namespace kinsph::cli {
+
+/// The in-plane director angle atan2(n_y, n_x) in degrees (from the gradient axis x towards the
+/// flow axis y), folded into (−90°, 90°] since n ≡ −n.
+double director_angle_degrees(const Eigen::Matrix3d& uu);
+
+/// The regime of a director-angle history (degrees, folded to (−90, 90]) over t ≥ t_from:
+/// "tumbling" (the director turns through 180° or more), "wagging" (it keeps reversing, by more
+/// than `wag_degrees` each time, at least twice) or "aligning" (it settles); "unknown" if no
+/// sample lies in the window.
+std::string shear_regime(const std::vector<double>& t, const std::vector<double>& angle_degrees, double t_from,
+                         double wag_degrees = 1.0);
+
+}  // namespace kinsph::cli
