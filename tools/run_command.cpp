@@ -62,7 +62,7 @@ int run_command(int argc, char** argv) {
     const bool append = restart && keep_csv_rows(path, clock.taken + 1);
     if (restart && !append)
       std::cerr << "kinsph: warning: --out " << path << " lacks the rows before the restart; starting it afresh\n";
-    csv = std::make_unique<CsvObserver>(path, append);
+    csv = std::make_unique<CsvObserver>(path, append, model);  // with the stress columns
     observers.add(csv.get());
   }
   std::unique_ptr<VtkObserver> vtk;  // DIR/particles_NNNN.vtk, one per output time
