@@ -51,7 +51,8 @@ void BrownianSolver::advance_to(double t_target) {
   for (std::uint64_t k = 1; time_ < t_target; ++k) {
     double t_next = t0 + static_cast<double>(k) * dt;
     if (t_next >= t_target - 1e-9 * dt) t_next = t_target;
-    if (!(t_next > time_)) throw_invalid("dt", dt, "a step larger than the spacing of doubles at time() (it would not advance)");
+    if (!(t_next > time_))
+      throw_invalid("dt", dt, "a step larger than the spacing of doubles at time() (it would not advance)");
     step(t_next - time_);
     time_ = t_next;
   }

@@ -15,7 +15,8 @@
 // Diffusion, a geodesic move of angle θ in a random tangent direction. Expanding
 //   P_l(cos θ) = 1 − λθ²/4 + λ(λ − 2/3) θ⁴/64 + O(θ⁶)   (λ = l(l+1))
 // and asking E P_l(cos θ) = e^{−λh} + O(h³) for every l gives E θ² = 4h − (4/3)h², E θ⁴ = 32h².
-// The tangent vector t = σ P ξ with σ² = 2h_eff, h_eff = h − h²/3, and ξ with the first five
+// The tangent vector t = σ P ξ with σ² = 2h_eff, h_eff = h/(1 + h/3) = h − h²/3 + O(h³), and ξ
+// with the first five
 // moments of a standard normal vector meets both (E|Pξ|² = 2, E|Pξ|⁴ = 8). The move is
 // u ← (u + g t)/|u + g t| with g = 1 + |t|²/3: its angle atan(g|t|) = |t| + O(|t|⁵) — the
 // truncated tan(θ)/θ — which is exact enough, since E|t|⁶ = O(h³).
@@ -23,7 +24,7 @@
 // ξ: three independent four-point variables ±a (probability 1/8 each), ±b (3/8 each), with
 // b² = 1 − √(2/3), a² = 4 − 3b², so E ξ² = 1, E ξ⁴ = 3 and odd moments vanish by symmetry:
 // the moment conditions of a weak order-2 increment (Kloeden & Platen, Numerical Solution of
-// SDE, §14.2: |E ξ| + |E ξ³| + |E ξ⁵| + |E ξ² − 1| + |E ξ⁴ − 3| = 0). Bounded (|t| ≤ 3.3 √h)
+// SDE, §14.2: |E ξ| + |E ξ³| + |E ξ⁵| + |E ξ² − 1| + |E ξ⁴ − 3| = 0). Bounded (|t| ≤ √(2h)·√3·a ≈ 4.6√h)
 // and drawn from 9 random bits with exact dyadic probabilities: 1 sign bit and 2 bits that pick
 // the large value with probability 1/4. A weak-order argument needs no more than these moments,
 // because every moment of the move up to O(h²) is a polynomial in the moments of ξ up to order
