@@ -16,8 +16,8 @@
 //   P_l(cos θ) = 1 − λθ²/4 + λ(λ − 2/3) θ⁴/64 + O(θ⁶)   (λ = l(l+1))
 // and asking E P_l(cos θ) = e^{−λh} + O(h³) for every l gives E θ² = 4h − (4/3)h², E θ⁴ = 32h².
 // The tangent vector t = σ P ξ with σ² = 2h_eff, h_eff = h/(1 + h/3) = h − h²/3 + O(h³), and ξ
-// with the first five
-// moments of a standard normal vector meets both (E|Pξ|² = 2, E|Pξ|⁴ = 8). The move is
+// with the first five moments of a standard normal vector meets both (E|Pξ|² = 2,
+// E|Pξ|⁴ = 8). The move is
 // u ← (u + g t)/|u + g t| with g = 1 + |t|²/3: its angle atan(g|t|) = |t| + O(|t|⁵) — the
 // truncated tan(θ)/θ — which is exact enough, since E|t|⁶ = O(h³).
 //
