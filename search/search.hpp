@@ -1,13 +1,17 @@
 #pragma once
 // Public header of the search module: neighbour searches on the unit sphere (paper §5.7).
 //
-// Every search offers the same three members (no virtual calls: kernels are templates on it):
+// Every search offers the same members (no virtual calls: kernels are templates on it):
 //   void build(ParticleStore&);                          // may reorder the store
 //   template <class F> void for_each_candidate_range(double ux, double uy, double uz, F&& f) const;
 //   NeighbourList neighbour_list(const ParticleStore&) const;
-// The visitor's ranges are disjoint, in increasing slot order, and contain every real and ghost
-// neighbour of the query; the caller applies in_support (search/pair_predicate.hpp).
-// neighbour_list returns exactly the pairs brute force finds, each row in increasing slot order.
+//   void neighbour_list(const ParticleStore&, NeighbourList& reused) const;
+// f is called as f(std::size_t begin, std::size_t end). The visitor's ranges are disjoint, in
+// increasing slot order, and contain every real and ghost neighbour of the query; the caller
+// applies in_support (search/pair_predicate.hpp). neighbour_list returns exactly the pairs brute
+// force finds, each row in increasing slot order. Searches are exact: there is no approximation
+// and so no order of accuracy; the tests demand equality with the defining predicate.
+// A search must be rebuilt after positions or widths change (build() is also what reorders).
 #include <variant>
 
 #include "search/brute_force_search.hpp"
