@@ -114,3 +114,30 @@ TEST_CASE("converge: each level's estimate is 3.414 (q1 - q2), N2 = round(2^(9/4
   CHECK(loose.status == 0);
   CHECK(loose.out.find("converged at N = 20") != std::string::npos);
 }
+
+TEST_CASE("run --vtk: one legacy VTK file per output time, the same for 1 and 2 threads") {
+  std::string first[3];
+  for (int threads : {1, 2}) {
+    const std::string dir = kScratch + "/vtk" + std::to_string(threads);
+    std::filesystem::remove_all(dir);
+    const Result r = run("run --N 60 --t-end 0.2 --every 0.1 --dt 0.02 --quiet --vtk " + dir + " --threads " +
+                         std::to_string(threads));
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    for (int k = 0; k < 3; ++k) {
+      const std::string text = slurp(dir + "/particles_000" + std::to_string(k) + ".vtk");
+      REQUIRE(!text.empty());
+      CHECK(text.find("POINTS 60 double") != std::string::npos);
+      CHECK(text.find("SCALARS psi double 1") != std::string::npos);
+      CHECK(text.find("SCALARS h double 1") != std::string::npos);
+      if (threads == 1)
+        first[k] = text;
+      else
+        CHECK(text == first[k]);  // fixed reduction order: bitwise the same
+    }
+    CHECK_FALSE(std::filesystem::exists(dir + "/particles_0003.vtk"));
+  }
+  const Result bad = run("run --method spectral --vtk " + kScratch + "/vtkx");
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("--vtk") != std::string::npos);
+}
