@@ -1,0 +1,20 @@
+# Error vs cost of every run (faint points) and each method's Pareto front (lines), log-log.
+# gnuplot -e "runs='runs_shear.csv'; front='pareto_shear.csv'; out='pareto_shear.png'; name='shear U = 4, Pe = 1'" pareto.gp
+# CSV columns: method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status
+set datafile separator ','
+set terminal pngcairo size 900,620 font ',11'
+set output out
+set logscale xy
+set format x '10^{%L}'
+set format y '10^{%L}'
+set xlabel 'wall seconds (2 threads, shared loaded machine)'
+set ylabel 'RMS_t ||<uu> - <uu>_{oracle}||_F'
+set title name.' : time to accuracy against the spectral oracle'
+set key top right
+set grid
+do for [level in '1e-2 3e-3 1e-3'] { set arrow from graph 0, first level to graph 1, first level nohead dt 3 lc 'gray' }
+sel(m, v) = (strcol(1) eq m && strcol(11) eq 'ok') ? v : NaN
+plot runs  using (sel('sph', $8)):10 skip 1 with points pt 7 ps 0.6 lc rgb '#9ecae1' title 'SPH runs', \
+     runs  using (sel('bd', $8)):10 skip 1 with points pt 5 ps 0.6 lc rgb '#fdae6b' title 'BD runs', \
+     front using (sel('sph', $8)):10 skip 1 with linespoints pt 7 lw 2 lc rgb '#08519c' title 'SPH Pareto front', \
+     front using (sel('bd', $8)):10 skip 1 with linespoints pt 5 lw 2 lc rgb '#d94801' title 'BD Pareto front'

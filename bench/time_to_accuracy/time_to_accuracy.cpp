@@ -1,0 +1,275 @@
+// Time to accuracy: SPH and Brownian dynamics scored against the spectral oracle over a grid of
+// their parameters, for the two cases of issue 7:
+//   elongation: U = 7.5, Pe = 2, isotropic start, t ∈ [0, 6];
+//   shear:      U = 4,   Pe = 1, isotropic start, t ∈ [0, 10].
+// error = RMS over the samples t = 0, 0.1, …, t_end of ‖⟨uu⟩ − ⟨uu⟩_oracle‖_F (one realisation,
+// no time averaging); cost = wall seconds of the whole run (construction included) with the
+// threads given, and the process CPU seconds beside it (robust against a loaded machine).
+// The oracle (L = 32, tol 1e-10: ⟨uu⟩ to ≲1e-9, spectral_solver.hpp) is run once per case.
+//
+// Writes <out>/runs_<case>.csv (every run), <out>/pareto_<case>.csv (each method's Pareto front:
+// no other run of the method is both cheaper and more accurate) and prints, per case, the cheapest
+// run of each method that reaches each error level.
+//
+// Usage: time_to_accuracy [--case elongation|shear|all] [--out DIR] [--threads 2]
+//          [--sph-N 300,1000] [--sph-neighbours 30,60] [--sph-dt 0.01,0.003] [--sph-integrators euler,heun]
+//          [--sph-init fibonacci,isotropic] [--bd-N 1000,10000] [--bd-dt 0.01,0.003] [--levels 1e-2,3e-3,1e-3]
+// H of an SPH run is chosen from its neighbour count: a particle sees ≈ 2 N H² real + ghost sources.
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/bd/brownian_solver.hpp"
+#include "core/driver/sph_solver.hpp"
+#include "core/errors.hpp"
+#include "core/spectral/spectral_solver.hpp"
+
+namespace {
+
+using namespace kinsph;
+
+struct Case {
+  std::string name;
+  DoiModel model;
+  double t_end;
+};
+
+constexpr double sample_every = 0.1;
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::vector<double> numbers(const std::string& s) {
+  std::vector<double> out;
+  for (const auto& item : split(s)) out.push_back(std::stod(item));
+  return out;
+}
+
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+int sample_count(double t_end) { return static_cast<int>(std::lround(t_end / sample_every)) + 1; }
+
+// ⟨uu⟩ at the sample times; `make` builds the solver (inside the timed region).
+std::vector<Eigen::Matrix3d> trajectory(const std::function<std::unique_ptr<Solver>()>& make, double t_end) {
+  std::unique_ptr<Solver> s = make();
+  std::vector<Eigen::Matrix3d> uu;
+  const int samples = sample_count(t_end);
+  uu.reserve(samples);
+  uu.push_back(s->second_moment());
+  for (int k = 1; k < samples; ++k) {
+    s->advance_to(std::min(t_end, k * sample_every));
+    uu.push_back(s->second_moment());
+  }
+  return uu;
+}
+
+struct Run {
+  std::string method, integrator = "-", init;
+  std::size_t N = 0;
+  double H = 0, neighbours = 0, dt = 0;
+  double wall = 0, cpu = 0, error = NAN;
+  std::string status = "ok";
+};
+
+double rms_error(const std::vector<Eigen::Matrix3d>& a, const std::vector<Eigen::Matrix3d>& oracle) {
+  double sum = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) sum += (a[k] - oracle[k]).squaredNorm();
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+void timed(Run& r, const std::function<std::unique_ptr<Solver>()>& make, double t_end,
+           const std::vector<Eigen::Matrix3d>& oracle) {
+  const double c0 = cpu_seconds();
+  const auto w0 = std::chrono::steady_clock::now();
+  try {
+    const auto uu = trajectory(make, t_end);
+    r.error = rms_error(uu, oracle);
+  } catch (const std::exception& e) {
+    r.status = "failed";  // divergence of a too-large step: not a point of the front
+  }
+  r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  r.cpu = cpu_seconds() - c0;
+  std::fprintf(stderr, "  %-4s N=%-7zu H=%-7.4f dt=%-7g %-6s %-9s err=%.3e wall=%.2fs cpu=%.2fs %s\n", r.method.c_str(),
+               r.N, r.H, r.dt, r.integrator.c_str(), r.init.c_str(), r.error, r.wall, r.cpu, r.status.c_str());
+}
+
+// Runs of `method` that no other run of it beats in both cost (wall) and error, by cost.
+std::vector<Run> pareto_front(const std::vector<Run>& runs, const std::string& method) {
+  std::vector<Run> ok;
+  for (const auto& r : runs)
+    if (r.method == method && r.status == "ok" && std::isfinite(r.error)) ok.push_back(r);
+  std::sort(ok.begin(), ok.end(), [](const Run& a, const Run& b) { return a.wall < b.wall; });
+  std::vector<Run> front;
+  double best = INFINITY;
+  for (const auto& r : ok)
+    if (r.error < best) {
+      front.push_back(r);
+      best = r.error;
+    }
+  return front;
+}
+
+void write_runs(const std::string& path, const std::vector<Run>& runs) {
+  std::ofstream out(path);
+  out.precision(8);
+  out << "method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status\n";
+  for (const auto& r : runs)
+    out << r.method << ',' << r.N << ',' << r.H << ',' << r.neighbours << ',' << r.dt << ',' << r.integrator << ','
+        << r.init << ',' << r.wall << ',' << r.cpu << ',' << r.error << ',' << r.status << '\n';
+}
+
+struct Grid {
+  std::vector<double> sph_N{300, 1000, 3000}, sph_neighbours{30, 60}, sph_dt{0.01, 0.003};
+  std::vector<std::string> sph_integrators{"euler", "heun"}, sph_init{"fibonacci"};
+  std::vector<double> bd_N{1000, 10000, 100000}, bd_dt{0.01, 0.003};
+  std::vector<double> levels{1e-2, 3e-3, 1e-3};
+};
+
+void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
+  std::fprintf(stderr, "%s: U = %g, t_end = %g\n", c.name.c_str(), c.model.U, c.t_end);
+  SpectralOptions so;
+  so.L = 32;
+  so.tol = 1e-10;
+  const auto oracle = trajectory([&] { return std::make_unique<SpectralSolver>(c.model, so); }, c.t_end);
+
+  std::vector<Run> runs;
+  for (const double Nd : g.sph_N)
+    for (const double nb : g.sph_neighbours)
+      for (const auto& integrator : g.sph_integrators)
+        for (const double dt : g.sph_dt)
+          for (const auto& init : g.sph_init) {
+            Run r;
+            r.method = "sph";
+            r.N = static_cast<std::size_t>(Nd);
+            r.neighbours = nb;
+            r.H = std::min(0.75, std::sqrt(nb / (2.0 * Nd)));
+            r.dt = dt;
+            r.integrator = integrator;
+            r.init = init;
+            SphOptions o;
+            o.N = r.N;
+            o.H = r.H;
+            o.dt = dt;
+            o.integrator = parse_integrator_kind(integrator);
+            o.init = init;
+            timed(r,
+                  [&] {
+                    auto s = std::make_unique<SphSolver>(c.model, o);
+                    s->on_warning = {};
+                    return s;
+                  },
+                  c.t_end, oracle);
+            runs.push_back(r);
+          }
+  for (const double Nd : g.bd_N)
+    for (const double dt : g.bd_dt) {
+      Run r;
+      r.method = "bd";
+      r.N = static_cast<std::size_t>(Nd);
+      r.dt = dt;
+      r.init = "isotropic";
+      BrownianOptions o;
+      o.N = r.N;
+      o.dt = dt;
+      timed(r, [&] { return std::make_unique<BrownianSolver>(c.model, o); }, c.t_end, oracle);
+      runs.push_back(r);
+    }
+
+  write_runs(out_dir + "/runs_" + c.name + ".csv", runs);
+  std::vector<Run> fronts;
+  for (const char* m : {"sph", "bd"})
+    for (const auto& r : pareto_front(runs, m)) fronts.push_back(r);
+  write_runs(out_dir + "/pareto_" + c.name + ".csv", fronts);
+
+  std::printf("| %s | level | SPH wall s (cpu s) | SPH run | BD wall s (cpu s) | BD run | BD/SPH (wall) |\n",
+              c.name.c_str());
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const double level : g.levels) {
+    const Run* best[2] = {nullptr, nullptr};
+    for (int m = 0; m < 2; ++m)
+      for (const auto& r : fronts)
+        if (r.method == (m == 0 ? "sph" : "bd") && r.error <= level) {
+          best[m] = &r;  // fronts are sorted by cost within a method: the first hit is the cheapest
+          break;
+        }
+    char cell[2][2][160];
+    for (int m = 0; m < 2; ++m) {
+      if (best[m]) {
+        std::snprintf(cell[m][0], sizeof cell[m][0], "%.3g (%.3g)", best[m]->wall, best[m]->cpu);
+        if (m == 0)
+          std::snprintf(cell[m][1], sizeof cell[m][1], "N=%zu H=%.3g dt=%g %s", best[m]->N, best[m]->H, best[m]->dt,
+                        best[m]->integrator.c_str());
+        else
+          std::snprintf(cell[m][1], sizeof cell[m][1], "N=%zu dt=%g", best[m]->N, best[m]->dt);
+      } else {
+        std::snprintf(cell[m][0], sizeof cell[m][0], "not reached");
+        std::snprintf(cell[m][1], sizeof cell[m][1], "-");
+      }
+    }
+    char ratio[32] = "-";
+    if (best[0] && best[1]) std::snprintf(ratio, sizeof ratio, "%.3g", best[1]->wall / best[0]->wall);
+    std::printf("| | %.0e | %s | %s | %s | %s | %s |\n", level, cell[0][0], cell[0][1], cell[1][0], cell[1][1], ratio);
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    Grid g;
+    std::string which = "all", out_dir = ".";
+    int threads = 2;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (i + 1 >= argc) throw std::invalid_argument("option " + a + " needs a value");
+      const std::string v = argv[++i];
+      if (a == "--case") which = v;
+      else if (a == "--out") out_dir = v;
+      else if (a == "--threads") threads = std::stoi(v);
+      else if (a == "--sph-N") g.sph_N = numbers(v);
+      else if (a == "--sph-neighbours") g.sph_neighbours = numbers(v);
+      else if (a == "--sph-dt") g.sph_dt = numbers(v);
+      else if (a == "--sph-integrators") g.sph_integrators = split(v);
+      else if (a == "--sph-init") g.sph_init = split(v);
+      else if (a == "--bd-N") g.bd_N = numbers(v);
+      else if (a == "--bd-dt") g.bd_dt = numbers(v);
+      else if (a == "--levels") g.levels = numbers(v);
+      else throw std::invalid_argument("unknown option " + a);
+    }
+    if (which != "all" && which != "elongation" && which != "shear")
+      throw std::invalid_argument("--case must be elongation, shear or all");
+    omp_set_num_threads(threads);
+    std::filesystem::create_directories(out_dir);
+    const Case cases[] = {{"elongation", DoiModel{7.5, Flow::elongation(2.0)}, 6.0},
+                          {"shear", DoiModel{4.0, Flow::shear(1.0)}, 10.0}};
+    for (const auto& c : cases)
+      if (which == "all" || which == c.name) run_case(c, g, out_dir);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "time_to_accuracy: error: %s\n", e.what());
+    return 2;
+  }
+}
