@@ -6,3 +6,6 @@ foreach(src IN LISTS KINSPH_BENCH_SOURCES)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE kinsph::kinsph kinsph_warnings benchmark::benchmark)
 endforeach()
+
+# The time-to-accuracy driver of docs/benchmarks.md (a plain program that times whole runs).
+add_subdirectory(time_to_accuracy)
