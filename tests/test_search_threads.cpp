@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <omp.h>
+#include <tbb/global_control.h>
 
 #include "search/search.hpp"
 #include "tests/test_search_cases.hpp"
@@ -68,4 +69,24 @@ TEST_CASE("all searches give the same rows in the same slot order for the same s
   reused.index.assign(5, 7);
   cells.neighbour_list(s, reused);
   CHECK(same_list(reused, lb));
+}
+
+TEST_CASE("the projection sort's order does not depend on TBB's concurrency") {
+  // tbb::parallel_sort splits differently with 1 and 2 workers; keys (class, a·u, slot) are a
+  // total order, so the sorted store must come out the same.
+  ParticleStore s0 = make_state(Dist::uniform, 50000, 21);
+  set_widths(s0, Dist::uniform, Widths::varying, 22);
+  for (std::size_t j = 0; j < 1000; ++j) {  // exact ties in the projection, resolved by slot
+    s0.x[j + 1000] = s0.x[j];
+    s0.y[j + 1000] = s0.y[j];
+    s0.z[j + 1000] = s0.z[j];
+  }
+  auto sorted_ids = [&](std::size_t workers) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, workers);
+    ParticleStore s = s0;
+    ProjectionSortSearch proj;
+    proj.build(s);
+    return s.id;
+  };
+  CHECK(sorted_ids(1) == sorted_ids(2));
 }
