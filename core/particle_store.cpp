@@ -17,8 +17,9 @@ void permute(AlignedVector<T>& a, std::span<const std::uint32_t> order, AlignedV
 }  // namespace
 
 void ParticleStore::resize(std::size_t n) {
-  for (auto* a : {&x, &y, &z, &h, &cos_support, &psi, &gx, &gy, &gz, &vx, &vy, &vz, &x0, &y0, &z0})
-    a->resize(n, 0.0);
+  for (auto* a : {&x, &y, &z, &h, &psi, &gx, &gy, &gz, &vx, &vy, &vz, &x0, &y0, &z0}) a->resize(n, 0.0);
+  // A particle without a width yet has h = 0, whose support cos(0) = 1 reaches nothing.
+  cos_support.resize(n, 1.0);
   const std::size_t old = id.size();
   id.resize(n);
   for (std::size_t k = old; k < n; ++k) id[k] = static_cast<std::uint32_t>(k);
