@@ -12,9 +12,12 @@
 // run of each method that reaches each error level.
 //
 // Usage: time_to_accuracy [--case elongation|shear|all] [--out DIR] [--threads 2]
-//          [--sph-N 300,1000] [--sph-neighbours 30,60] [--sph-dt 0.01,0.003] [--sph-integrators euler,heun]
+//          [--sph-N 300,1000] [--sph-neighbours 30,60] [--sph-dt-fraction 0.5,0.2] [--sph-tol 1e-3,1e-4]
+//          [--sph-integrators euler,heun,rk4,adaptive]
 //          [--sph-init fibonacci,isotropic] [--bd-N 1000,10000] [--bd-dt 0.01,0.003] [--levels 1e-2,3e-3,1e-3]
 // H of an SPH run is chosen from its neighbour count: a particle sees ≈ 2 N H² real + ghost sources.
+// Fixed-step SPH runs take dt = fraction × SphSolver::stable_step() of the start; in the CSV an
+// adaptive run's dt column holds −tol.
 #include <omp.h>
 
 #include <algorithm>
@@ -141,7 +144,10 @@ void write_runs(const std::string& path, const std::vector<Run>& runs) {
 }
 
 struct Grid {
-  std::vector<double> sph_N{300, 1000, 3000}, sph_neighbours{30, 60}, sph_dt{0.01, 0.003};
+  std::vector<double> sph_N{300, 1000, 3000}, sph_neighbours{30, 60};
+  // Fixed-step integrators: dt = fraction × the driver's stable-step estimate at t = 0 (the
+  // Brownian term is stiff, limit ∝ h_min²); adaptive: its tolerances.
+  std::vector<double> sph_dt_fraction{0.5, 0.2}, sph_tol{1e-3, 1e-4};
   std::vector<std::string> sph_integrators{"euler", "heun"}, sph_init{"fibonacci"};
   std::vector<double> bd_N{1000, 10000, 100000}, bd_dt{0.01, 0.003};
   std::vector<double> levels{1e-2, 3e-3, 1e-3};
@@ -158,22 +164,28 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   for (const double Nd : g.sph_N)
     for (const double nb : g.sph_neighbours)
       for (const auto& integrator : g.sph_integrators)
-        for (const double dt : g.sph_dt)
+        for (const double knob : integrator == "adaptive" ? g.sph_tol : g.sph_dt_fraction)
           for (const auto& init : g.sph_init) {
             Run r;
             r.method = "sph";
             r.N = static_cast<std::size_t>(Nd);
             r.neighbours = nb;
             r.H = std::min(0.75, std::sqrt(nb / (2.0 * Nd)));
-            r.dt = dt;
             r.integrator = integrator;
             r.init = init;
             SphOptions o;
             o.N = r.N;
             o.H = r.H;
-            o.dt = dt;
             o.integrator = parse_integrator_kind(integrator);
             o.init = init;
+            if (o.integrator == IntegratorKind::adaptive) {
+              o.tol = knob;
+              o.dt = 1e-3;  // first trial step only
+              r.dt = -knob;  // recorded as −tol: the CSV's dt column of an adaptive run
+            } else {
+              o.dt = knob * SphSolver(c.model, o).stable_step();  // probe, outside the timed region
+              r.dt = o.dt;
+            }
             timed(r,
                   [&] {
                     auto s = std::make_unique<SphSolver>(c.model, o);
@@ -251,7 +263,8 @@ int main(int argc, char** argv) {
       else if (a == "--threads") threads = std::stoi(v);
       else if (a == "--sph-N") g.sph_N = numbers(v);
       else if (a == "--sph-neighbours") g.sph_neighbours = numbers(v);
-      else if (a == "--sph-dt") g.sph_dt = numbers(v);
+      else if (a == "--sph-dt-fraction") g.sph_dt_fraction = numbers(v);
+      else if (a == "--sph-tol") g.sph_tol = numbers(v);
       else if (a == "--sph-integrators") g.sph_integrators = split(v);
       else if (a == "--sph-init") g.sph_init = split(v);
       else if (a == "--bd-N") g.bd_N = numbers(v);
