@@ -1,0 +1,131 @@
+// The kinsph command's stress output and the couette sub-command: files, columns, values
+// against the library, and one-line errors for bad input.
+#include <doctest/doctest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/spectral/spectral_solver.hpp"
+#include "core/stress.hpp"
+
+using namespace kinsph;
+
+namespace {
+
+const std::string kBinary = std::string(KINSPH_BINARY_DIR) + "/kinsph";
+const std::string kScratch = std::string(KINSPH_BINARY_DIR) + "/tests/couette_cli_scratch";
+
+struct Result {
+  int status;
+  std::string err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Result run(const std::string& args) {
+  std::system(("mkdir -p " + kScratch).c_str());
+  const std::string err = kScratch + "/stderr";
+  const int raw = std::system((kBinary + " " + args + " >/dev/null 2>" + err + " </dev/null").c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(err)};
+}
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::size_t column(const std::string& name) const {
+    for (std::size_t k = 0; k < header.size(); ++k)
+      if (header[k] == name) return k;
+    FAIL("no column " << name);
+    return 0;
+  }
+};
+
+Table read_csv(const std::string& path) {
+  Table t;
+  std::ifstream in(path);
+  std::string line, item;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  while (std::getline(hs, item, ',')) t.header.push_back(item);
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<double> row;
+    while (std::getline(ss, item, ',')) row.push_back(std::stod(item));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("kinsph run writes the Doi stress after the moment columns, equal to the library's") {
+  const std::string csv = kScratch + "/stress.csv";
+  REQUIRE(run("run --method spectral --L 12 --flow shear --U 4 --Pe 1 --t-end 0.4 --every 0.2 --quiet --out " + csv)
+              .status == 0);
+  const Table t = read_csv(csv);
+  REQUIRE(t.header.size() == 23);
+  CHECK(t.header[11] == "sigma_xx");
+  CHECK(t.header[22] == "sigma_v_zz");
+  REQUIRE(t.rows.size() == 3);
+  // The same run in-process: the CSV's 15 significant digits bound the difference.
+  const DoiModel model{4.0, Flow::shear(1.0)};
+  SpectralOptions so;
+  so.L = 12;
+  SpectralSolver s(model, so);
+  s.advance_to(0.2);
+  s.advance_to(0.4);
+  const PolymerStress st = polymer_stress(s.second_moment(), s.fourth_moment(), 4.0, model.flow.kappa(0.4));
+  const auto& last = t.rows.back();
+  const Eigen::Matrix3d total = st.total();
+  CHECK(last[t.column("sigma_xy")] == doctest::Approx(total(0, 1)).epsilon(1e-12));
+  CHECK(last[t.column("sigma_yy")] == doctest::Approx(total(1, 1)).epsilon(1e-12));
+  CHECK(last[t.column("sigma_v_xy")] == doctest::Approx(st.viscous(0, 1)).epsilon(1e-12));
+  // At t = 0 the isotropic ψ carries no elastic stress: only the viscous part is left.
+  const auto& first = t.rows.front();
+  CHECK(first[t.column("sigma_xy")] == doctest::Approx(first[t.column("sigma_v_xy")]).epsilon(1e-12));
+  CHECK(first[t.column("sigma_v_xy")] == doctest::Approx(1.0 / 30.0).epsilon(1e-12));  // (1/2)·(2/15)·Pe/2
+}
+
+TEST_CASE("kinsph couette writes velocity and stress profiles, a summary and a PNG") {
+  const std::string prefix = kScratch + "/gap", png = kScratch + "/gap.png", json = kScratch + "/gap.json";
+  std::remove(png.c_str());
+  const Result r = run("couette --nodes 3 --N 100 --V 2 --t-end 0.2 --every 0.1 --quiet --out " + prefix + " --png " +
+                       png + " --summary " + json);
+  REQUIRE(r.status == 0);
+  const Table v = read_csv(prefix + "_velocity.csv");
+  CHECK(v.header == std::vector<std::string>{"t", "y", "v"});
+  REQUIRE(v.rows.size() == 3 * 4);  // 3 output times × 4 faces
+  for (std::size_t k = 4; k < v.rows.size(); ++k) {
+    if (v.rows[k][1] == 0.0) CHECK(v.rows[k][2] == 0.0);   // fixed lower wall
+    if (v.rows[k][1] == 1.0) CHECK(v.rows[k][2] == 2.0);   // moving upper wall
+  }
+  const Table s = read_csv(prefix + "_stress.csv");
+  REQUIRE(s.rows.size() == 3 * 3);
+  CHECK(s.header[s.column("sigma_xy")] == "sigma_xy");
+  CHECK(slurp(json).find("\"method\": \"couette/sph\"") != std::string::npos);
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) CHECK(!slurp(png).empty());
+}
+
+TEST_CASE("kinsph couette with spectral nodes runs; bad options exit 2 naming the option") {
+  const std::string prefix = kScratch + "/gap_spectral";
+  CHECK(run("couette --method spectral --L 8 --nodes 2 --t-end 0.1 --every 0.1 --quiet --out " + prefix).status == 0);
+  for (const std::string bad : {"--nodes 0", "--beta 0", "--beta 1.5", "--Re 0", "--start sideways", "--seeds some",
+                                "--macro-dt -1", "--flow shear", "--V nan"}) {
+    CAPTURE(bad);
+    const Result r = run("couette --quiet --out " + prefix + " " + bad);
+    CHECK(r.status == 2);
+    const std::string option = bad.substr(0, bad.find(' '));
+    CHECK(r.err.find(option) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+}
