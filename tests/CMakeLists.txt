@@ -26,6 +26,9 @@ set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)
 if(TARGET kinsph_cli AND TARGET test_cli)
   add_dependencies(test_cli kinsph_cli)
 endif()
+if(TARGET kinsph_cli AND TARGET test_couette_cli)
+  add_dependencies(test_couette_cli kinsph_cli)
+endif()
 
 # Distributed ensembles under mpirun (only with -DKINSPH_MPI=ON).
 if(KINSPH_MPI)
