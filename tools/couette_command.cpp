@@ -58,8 +58,11 @@ void write_gnuplot_png(const std::string& png, const std::vector<double>& y_face
   gp << "set xlabel 'v_x / (d D_r)'\nset ylabel 'y / d'\n";
   gp << "plot for [k=0:" << p.t.size() - 1 << "] $V index k using 2:1 with linespoints pt 7 ps 0.5 lc palette frac "
      << "(k/" << std::max<std::size_t>(1, p.t.size() - 1) << ".0) title sprintf('%g', T[k+1])\n";
+  // The t = 0 stress holds the impulsive start (the wall cell sheared at V/Δy): it would set the
+  // scale of the whole panel, so the stress panel starts at the first output after it.
+  const std::size_t first_stress = p.t.size() > 1 ? 1 : 0;
   gp << "set xlabel 'polymer shear stress {/Symbol s}_{xy} / ({/Symbol n}kT)'\n";
-  gp << "plot for [k=0:" << p.t.size() - 1 << "] $S index k using 2:1 with linespoints pt 7 ps 0.5 lc palette frac "
+  gp << "plot for [k=" << first_stress << ":" << p.t.size() - 1 << "] $S index k using 2:1 with linespoints pt 7 ps 0.5 lc palette frac "
      << "(k/" << std::max<std::size_t>(1, p.t.size() - 1) << ".0) title sprintf('%g', T[k+1])\n";
   gp << "unset multiplot\n";
   gp.close();
@@ -152,6 +155,7 @@ int couette_command(int argc, char** argv) {
   RunSummary summary;
   summary.method = "couette/" + method;
   summary.parameters = resolved_parameters(o);
+  for (const char* unused : {"flow", "Pe"}) summary.parameters.erase(unused);  // the gap sets each node's flow
   int status = 0;
   try {
     observe();
