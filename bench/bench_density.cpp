@@ -36,8 +36,8 @@ struct State {
 
 double width_for(std::size_t n) { return 0.354 * std::pow(static_cast<double>(n) / 1000.0, -1.0 / 3.0); }
 
-// One prepared state per (N, kernel), built once: Watson samples, one pilot pass of the
-// adaptive rule from the uniform width H, then the search over the final widths.
+// One prepared state per (N, kernel), built once: Watson samples, widths from the rule at the
+// exact density, one pilot pass of the estimator, then the search over the final widths.
 State& state(std::size_t n, KernelKind kind) {
   static std::map<std::pair<std::size_t, KernelKind>, std::unique_ptr<State>> cache;
   auto& slot = cache[{n, kind}];
@@ -53,8 +53,10 @@ State& state(std::size_t n, KernelKind kind) {
     s.x[i] = r * std::cos(phi), s.y[i] = r * std::sin(phi), s.z[i] = c;
   }
   const double H = width_for(n);
-  s.set_uniform_width(H);
   const AdaptiveWidthRule rule(kind, H, n);
+  // Start the rule from the exact density (a pilot at the uniform H would cost ~10⁵ pairs per
+  // particle in the peak at N = 10⁶), then one pilot pass of the estimator itself.
+  for (std::size_t i = 0; i < n; ++i) s.set_width(i, rule.width(watson_density(kappa, s.z[i])));
   refine_adaptive_widths(rule, DensityEstimator(kind), slot->search, s, 1);
   slot->search.build(s);
   return *slot;
