@@ -32,11 +32,47 @@ cmake --build "$build" -j"$jobs" --target $benches time_to_accuracy
 } > "$results/machine.txt"
 cat "$results/machine.txt"
 
+run_bench() {  # program, results name, then extra environment via env(1)
+  local b=$1 name=$2
+  shift 2
+  echo "== $name"
+  env "$@" "$build/bench/$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_out="$results/$name.json" --benchmark_out_format=json | tee "$results/$name.txt"
+}
 for b in $benches; do
-  echo "== $b"
-  "$build/bench/$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
-    --benchmark_out="$results/$b.json" --benchmark_out_format=json | tee "$results/$b.txt"
+  if [[ $b == bench_search ]]; then
+    # Its two tables: CPU time single-threaded, wall time with 2 threads (the threads come from the environment).
+    run_bench "$b" bench_search_1thread OMP_NUM_THREADS=1
+    run_bench "$b" bench_search_2threads OMP_NUM_THREADS=2
+  else
+    run_bench "$b" "$b"
+  fi
 done
+if [[ -f "$results/bench_step.json" ]] && command -v python3 > /dev/null; then
+  # The step-cost scaling of docs/benchmarks.md: least-squares slope of log(median time) vs log N, 10^4..10^6.
+  python3 - "$results/bench_step.json" <<'PY' | tee "$results/bench_step_slopes.txt"
+import json, math, re, sys
+rows = {}
+for b in json.load(open(sys.argv[1]))["benchmarks"]:
+    m = re.match(r"BM_step/N:(\d+)/search:(\d)/threads:(\d)/pilot:(\d)/.*_median$", b["name"])
+    if m:
+        n, search, threads, pilot = map(int, m.groups())
+        # Process CPU time per step (all threads) = wall × cpu_per_wall: the load-robust figure.
+        rows.setdefault((search, threads, pilot), []).append((n, b["real_time"], b["real_time"] * b["cpu_per_wall"]))
+names = {0: "brute", 1: "projection", 2: "cells"}
+def slope(pts):
+    mx = sum(p[0] for p in pts) / len(pts); my = sum(p[1] for p in pts) / len(pts)
+    return sum((x - mx) * (y - my) for x, y in pts) / sum((x - mx) ** 2 for x, _ in pts)
+for (search, threads, pilot), pts in sorted(rows.items()):
+    pts = [p for p in pts if p[0] >= 10000]
+    if len(pts) < 2:
+        continue
+    wall = slope([(math.log(n), math.log(t)) for n, t, _ in pts])
+    cpu = slope([(math.log(n), math.log(c)) for n, _, c in pts])
+    print(f"{names[search]:10s} threads={threads} pilot={'fixed' if pilot == 0 else 'previous'}: "
+          f"slope wall {wall:.3f}, process CPU {cpu:.3f} over N = {min(p[0] for p in pts)}..{max(p[0] for p in pts)}")
+PY
+fi
 echo "load average after the benchmarks: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$results/machine.txt"
 
 if [[ "${SKIP_TTA:-0}" != 1 ]]; then
@@ -46,8 +82,8 @@ if [[ "${SKIP_TTA:-0}" != 1 ]]; then
   mkdir -p "$tta"
   OMP_WAIT_POLICY=${TTA_OMP_WAIT_POLICY:-passive} "$build/bench/time_to_accuracy/time_to_accuracy" \
     --out "$tta" --threads 2 \
-    --sph-N 300,1000,3000 --sph-neighbours 30,100 --sph-integrators euler,heun,adaptive \
-    --sph-dt-fraction 0.5,0.2 --sph-tol 1e-3 --sph-init fibonacci \
+    --sph-N 300,1000,3000 --sph-neighbours 30,100 --sph-integrators euler,heun \
+    --sph-dt-fraction 0.5 --sph-init fibonacci \
     --bd-N 1000,10000,100000,1000000 --bd-dt 0.02,0.005 \
     | tee "$tta/table.md"
   for c in elongation shear; do
