@@ -83,13 +83,13 @@ TEST_CASE("refined_width scales h as N^(-1/9)") {
   CHECK(refined_width(0.5, 289, 289) == 0.5);
 }
 
-TEST_CASE("director_angle_degrees folds n and -n to the same angle in (-90, 90]") {
-  for (double deg : {-80.0, -30.0, 0.0, 10.0, 45.0, 89.0}) {
+TEST_CASE("director_angle_degrees folds n and -n to the same angle in [0, 180)") {
+  for (double deg : {-80.0, -30.0, 0.0, 10.0, 45.0, 89.0, 91.0, 179.0}) {
     const double a = deg * std::numbers::pi / 180;
     const Eigen::Vector3d n(std::cos(a), std::sin(a), 0);
     // A uniaxial ⟨uu⟩ with director n: 0.1 I + 0.7 n n (largest eigenvector n).
     const Eigen::Matrix3d uu = 0.1 * Eigen::Matrix3d::Identity() + 0.7 * n * n.transpose();
-    CHECK(director_angle_degrees(uu) == doctest::Approx(deg).epsilon(1e-9));
+    CHECK(director_angle_degrees(uu) == doctest::Approx(deg < 0 ? deg + 180 : deg).epsilon(1e-9));
   }
 }
 

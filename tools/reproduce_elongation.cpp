@@ -81,7 +81,7 @@ void figure_6(FigureContext& ctx) {
   std::vector<std::vector<double>> cols = {H};
   std::vector<std::string> header = {"H"};
   LinePlot plot{"fig6.csv", "fig6.png", "Fig. 6: steady S vs H, elongation (U = 7.5, Pe = 2, Dt = 0.01; vertical scale expanded)", "H", "S",
-                {}, {"set key left bottom", "set yrange [" + fmt("%.4f", S_exact - 0.04) + ":" + fmt("%.4f", S_exact + 0.02) + "]"}};
+                {}, {"set key left bottom", "set xrange [0.45:0.73]", "set yrange [" + fmt("%.4f", S_exact - 0.04) + ":" + fmt("%.4f", S_exact + 0.02) + "]"}};
   std::vector<double> H_opt, N_opt;
   for (std::size_t n = 0; n < Ns.size(); ++n) {
     std::vector<double> S;

@@ -10,8 +10,8 @@ namespace kinsph::cli {
 double director_angle_degrees(const Eigen::Matrix3d& uu) {
   const Eigen::Vector3d n = director(uu);
   double a = std::atan2(n.y(), n.x()) * 180.0 / std::numbers::pi;
-  if (a > 90.0) a -= 180.0;
-  if (a <= -90.0) a += 180.0;
+  if (a < 0.0) a += 180.0;
+  if (a >= 180.0) a -= 180.0;
   return a;
 }
 

@@ -7,10 +7,11 @@
 namespace kinsph::cli {
 
 /// The in-plane director angle atan2(n_y, n_x) in degrees (from the gradient axis x towards the
-/// flow axis y), folded into (−90°, 90°] since n ≡ −n.
+/// flow axis y), folded into [0°, 180°) since n ≡ −n (so a director near the flow axis, 90°,
+/// does not jump between ±90°).
 double director_angle_degrees(const Eigen::Matrix3d& uu);
 
-/// The regime of a director-angle history (degrees, folded to (−90, 90]) over t ≥ t_from:
+/// The regime of a director-angle history (degrees, folded to any 180° window) over t ≥ t_from:
 /// "tumbling" (the director turns through 180° or more), "wagging" (it keeps reversing, by more
 /// than `wag_degrees` each time, at least twice) or "aligning" (it settles); "unknown" if no
 /// sample lies in the window.
