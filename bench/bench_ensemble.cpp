@@ -6,8 +6,8 @@
 //
 // Counter: particle_steps_per_second (kIsRate: M × N × steps per iteration / time). Each point
 // is the paper's shear case U = 4, Pe = 1 (Euler, dt = 0.05, adaptive widths, H = 0.5), warmed
-// up by two steps so the timed steps see a sheared, not the initial, state. The largest M only
-// with N = 200 (10⁴ × 1000 particles would need ~2 GB of stores).
+// up by two steps so the timed steps see a sheared, not the initial, state. M = 10³ and 10⁴ only
+// with N = 200 (10⁴ × 1000 particles would need ~2 GB of stores; and the runtime stays modest).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -33,7 +33,7 @@ SphOptions point_options(std::size_t N) {
 Ensemble make_ensemble(std::size_t M, std::size_t N) {
   Ensemble e(M, PointRange{0, M}, 4.0, sph_points(point_options(N), PointSeeds::distinct));
   for (std::size_t i = 0; i < M; ++i) e.set_kappa(i, shear_kappa(1.0));
-  e.advance_to(2 * dt);
+  e.advance_to(2 * dt);  // warm-up
   return e;
 }
 
@@ -81,7 +81,7 @@ void BM_points_in_sequence(benchmark::State& state) {
 void ensemble_sizes(benchmark::internal::Benchmark* b) {
   for (int threads : {1, 2}) {
     for (int M : {1, 10, 100, 1000, 10000}) b->Args({M, 200, threads});
-    for (int M : {1, 10, 100, 1000}) b->Args({M, 1000, threads});
+    for (int M : {1, 10, 100}) b->Args({M, 1000, threads});
   }
 }
 
