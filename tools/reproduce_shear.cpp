@@ -266,7 +266,8 @@ void figure_10_11(FigureContext& ctx, bool fixed, bool adaptive) {
                  {"adaptive H = 0.354, Euler (Fig. 11)", 3, "linespoints lw 2 dt 2 pt 4 lc rgb '#1f77b4'"},
                  {"fixed H = 0.15, RK4", 4, "linespoints lw 2 pt 7 lc rgb '#d62728'"},
                  {"adaptive H = 0.354, RK4", 5, "linespoints lw 2 pt 5 lc rgb '#1f77b4'"}},
-                {"set logscale xy", "set key left bottom", "set xtics (289, 513, 801, 1153)"}};
+                {"set logscale xy", "set key right top", "set xrange [250:1400]", "set yrange [0.008:1]",
+                 "set xtics (289, 513, 801, 1153)"}};
   ctx.render(plot);
 }
 
