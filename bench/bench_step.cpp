@@ -221,16 +221,18 @@ void BM_step_phases(benchmark::State& st) {
   st.SetLabel(std::string(to_string(kind)) + "/pilot-" + to_string(pilot));
 }
 
-// Sizes 10²…10⁶, each search (brute force only to 10⁴), both pilots, 1 and 2 threads. At 10⁶
-// the default pilot (≈ 900 pairs per particle in the peak) runs for the cell list and 2 threads
-// only, so the program stays within minutes on a shared 2-core machine.
+// Sizes 10²…10⁶, each search, both pilots, 1 and 2 threads. Brute force stops at 10⁴ and the
+// projection search at 10⁵: on a nematic cluster its window holds most of the cluster, so it
+// scales like brute force (docs/benchmarks.md, bench_search; 20 s a step at 10⁵ on this machine).
+// At 10⁶ the default pilot (≈ 900 pairs per particle in the peak) runs for 2 threads only, so the
+// program stays within minutes on a shared 2-core machine.
 void step_cases(benchmark::internal::Benchmark* b) {
   for (long n : {100L, 1000L, 10000L, 100000L, 1000000L})
     for (long search : {0L, 1L, 2L}) {
-      if (search == 0 && n > 10000L) continue;
+      if ((search == 0 && n > 10000L) || (search == 1 && n > 100000L)) continue;
       for (long pilot : {0L, 1L})
         for (long threads : {1L, 2L}) {
-          if (n == 1000000L && pilot == 0 && (search != 2 || threads == 1)) continue;
+          if (n == 1000000L && pilot == 0 && threads == 1) continue;
           b->Args({n, search, threads, pilot});
         }
     }
