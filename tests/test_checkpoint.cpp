@@ -4,6 +4,9 @@
 
 #include <bit>
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -80,6 +83,29 @@ void require_same_state(const SphSolver& a, const SphSolver& b) {
   for (int i = 0; i < 9; ++i) REQUIRE(ua.data()[i] == ub.data()[i]);
 }
 
+// A payload given a valid header and checksum (as the fuzz target's second mode does), so only
+// the record decoder stands between it and the caller.
+void append(std::vector<std::uint8_t>& out, const void* p, std::size_t n) {
+  const std::size_t at = out.size();
+  out.resize(at + n);
+  if (n) std::memcpy(out.data() + at, p, n);
+}
+
+std::vector<std::uint8_t> wrap(std::span<const std::uint8_t> payload) {
+  std::vector<std::uint8_t> out;
+  const std::uint32_t version = checkpoint_format_version, reserved = 0;
+  const std::uint64_t size = payload.size();
+  auto put = [&](const void* p, std::size_t n) { append(out, p, n); };
+  put(checkpoint_magic, 8);
+  put(&version, 4);
+  put(&reserved, 4);
+  put(&size, 8);
+  put(payload.data(), payload.size());
+  const std::uint32_t crc = crc32(out);
+  put(&crc, 4);
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("CRC-32 matches the standard check values") {
@@ -144,29 +170,14 @@ TEST_CASE("every truncation, every flipped byte, extra bytes and another version
 }
 
 TEST_CASE("a well-checksummed payload with bad records is refused, not half-read") {
-  // Build payloads by hand and give them a valid header and checksum, so only the record
-  // decoder stands between them and the caller.
-  auto wrap = [](std::vector<std::uint8_t> payload) {
-    std::vector<std::uint8_t> out(checkpoint_magic, checkpoint_magic + 8);
-    const std::uint32_t version = checkpoint_format_version, reserved = 0;
-    const std::uint64_t size = payload.size();
-    auto put = [&](const void* p, std::size_t n) {
-      out.insert(out.end(), static_cast<const std::uint8_t*>(p), static_cast<const std::uint8_t*>(p) + n);
-    };
-    put(&version, 4);
-    put(&reserved, 4);
-    put(&size, 8);
-    out.insert(out.end(), payload.begin(), payload.end());
-    const std::uint32_t crc = crc32(out);
-    put(&crc, 4);
-    return out;
-  };
+  // Payloads built by hand, wrapped with a valid header and checksum.
   auto record = [](std::uint8_t kind, const std::string& name, std::uint64_t count, std::size_t data_bytes) {
-    std::vector<std::uint8_t> r{kind};
+    std::vector<std::uint8_t> r;
     const auto n = static_cast<std::uint32_t>(name.size());
-    r.insert(r.end(), reinterpret_cast<const std::uint8_t*>(&n), reinterpret_cast<const std::uint8_t*>(&n) + 4);
-    r.insert(r.end(), name.begin(), name.end());
-    r.insert(r.end(), reinterpret_cast<const std::uint8_t*>(&count), reinterpret_cast<const std::uint8_t*>(&count) + 8);
+    append(r, &kind, 1);
+    append(r, &n, 4);
+    append(r, name.data(), name.size());
+    append(r, &count, 8);
     r.resize(r.size() + data_bytes, 0);
     return r;
   };
@@ -288,4 +299,28 @@ TEST_CASE("a checkpoint of other options or a damaged state is refused") {
   // A refused restore leaves the solver as it was.
   CHECK(solver.time() == 0.0);
   CHECK(solver.particles().x[3] == data.reals["sph.store.x"][3]);
+}
+
+TEST_CASE("the fuzz corpus replays: every input decodes or is refused as a checkpoint") {
+  // Crash inputs found by tools/fuzz/fuzz_checkpoint go into tools/fuzz/corpus/checkpoint/ and
+  // become regression cases here. Byte 0 picks the mode as in the fuzz target.
+  const std::filesystem::path dir = std::filesystem::path(KINSPH_SOURCE_DIR) / "tools/fuzz/corpus/checkpoint";
+  int inputs = 0, decoded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::vector<std::uint8_t> raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (raw.empty()) continue;
+    ++inputs;
+    const std::span<const std::uint8_t> rest(raw.data() + 1, raw.size() - 1);
+    const auto bytes = (raw[0] & 1u) ? wrap(rest) : std::vector<std::uint8_t>(rest.begin(), rest.end());
+    try {
+      const CheckpointData d = decode_checkpoint(bytes, entry.path().string());
+      ++decoded;
+      CHECK(decode_checkpoint(encode_checkpoint(d), "again").text == d.text);
+    } catch (const InvalidArgument& e) {
+      CHECK(e.parameter() == "checkpoint");
+    }
+  }
+  CHECK(inputs >= 2);
+  CHECK(decoded >= 2);  // the two seeds are real checkpoints
 }
