@@ -12,7 +12,10 @@ set ylabel 'RMS_t ||<uu> - <uu>_{oracle}||_F'
 set title name.' : time to accuracy against the spectral oracle'
 set key top right
 set grid
-do for [level in '1e-2 3e-3 1e-3'] { set arrow from graph 0, first level to graph 1, first level nohead dt 3 lc 'gray' }
+# The error levels of the docs' table.
+set arrow 1 from graph 0, first 1e-2 to graph 1, first 1e-2 nohead dashtype 2 linecolor rgb 'gray40'
+set arrow 2 from graph 0, first 3e-3 to graph 1, first 3e-3 nohead dashtype 2 linecolor rgb 'gray40'
+set arrow 3 from graph 0, first 1e-3 to graph 1, first 1e-3 nohead dashtype 2 linecolor rgb 'gray40'
 sel(m, v) = (strcol(1) eq m && strcol(11) eq 'ok') ? v : NaN
 plot runs  using (sel('sph', $8)):10 skip 1 with points pt 7 ps 0.6 lc rgb '#9ecae1' title 'SPH runs', \
      runs  using (sel('bd', $8)):10 skip 1 with points pt 5 ps 0.6 lc rgb '#fdae6b' title 'BD runs', \
