@@ -8,6 +8,7 @@
 // order into the global point order. Header-only so that the core library never needs MPI.
 #include <mpi.h>
 
+#include <algorithm>
 #include <span>
 #include <vector>
 
