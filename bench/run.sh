@@ -8,12 +8,14 @@
 # docs quote) into RESULTS_DIR (default bench-results: <program>.txt and .json, machine.txt), then
 # the time-to-accuracy grid, whose Pareto plots and CSVs go to docs/figures/pareto_*.
 # Environment: JOBS (build parallelism, default 2), BENCHES (space-separated subset of programs,
-# default all), SKIP_TTA=1 (no time-to-accuracy grid), TTA_OMP_WAIT_POLICY (default passive, see below).
+# default all), SKIP_TTA=1 (no time-to-accuracy grid), TTA_GRID (replaces the grid options of the
+# time-to-accuracy driver, e.g. for a quick check), FIGURES (default docs/figures),
+# TTA_OMP_WAIT_POLICY (default passive, see below).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build-bench-run}
 results=${2:-$root/bench-results}
-figures=$root/docs/figures
+figures=${FIGURES:-$root/docs/figures}
 jobs=${JOBS:-2}
 mkdir -p "$results" "$figures"
 
@@ -82,9 +84,8 @@ if [[ "${SKIP_TTA:-0}" != 1 ]]; then
   mkdir -p "$tta"
   OMP_WAIT_POLICY=${TTA_OMP_WAIT_POLICY:-passive} "$build/bench/time_to_accuracy/time_to_accuracy" \
     --out "$tta" --threads 2 \
-    --sph-N 300,1000,3000 --sph-neighbours 30,100 --sph-integrators euler,heun \
-    --sph-dt-fraction 0.5 --sph-init fibonacci \
-    --bd-N 1000,10000,100000,1000000 --bd-dt 0.02,0.005 \
+    ${TTA_GRID:---sph-N 300,1000,3000 --sph-neighbours 30,100 --sph-integrators euler,heun \
+      --sph-dt-fraction 0.5 --sph-init fibonacci --bd-N 1000,10000,100000,1000000 --bd-dt 0.02,0.005} \
     | tee "$tta/table.md"
   for c in elongation shear; do
     cp "$tta/runs_$c.csv" "$figures/pareto_runs_$c.csv"
