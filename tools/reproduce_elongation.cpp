@@ -61,6 +61,7 @@ void figure_4_or_5(FigureContext& ctx, int figure) {
     ctx.check(std::abs(rel) <= 0.01,
               "%s N = %zu H = %.2f: steady S (mean over t >= %g) = %.5f vs exact %.5f: %+.2f%% (paper: ~1%%) [%.1f s]",
               name.c_str(), N, H[k], t_steady, S, S_exact, 100 * rel, traj.wall_seconds);
+    if (!traj.warning.empty()) ctx.note("    driver warning: %s", traj.warning.c_str());
   }
   cols.push_back(std::vector<double>(cols.front().size(), S_exact));
   header.push_back("S_exact");
@@ -86,12 +87,15 @@ void figure_6(FigureContext& ctx) {
   for (std::size_t n = 0; n < Ns.size(); ++n) {
     std::vector<double> S;
     double wall = 0;
+    int warned = 0;
     for (double h : H) {
       const Trajectory traj = run_sph(elongation_model(U, Pe), paper_sph_options(static_cast<std::size_t>(Ns[n]), h, dt),
                                       t_end, every);
       S.push_back(steady_S(traj, t_steady));
       wall += traj.wall_seconds;
+      warned += !traj.warning.empty();
     }
+    if (warned) ctx.note("    driver: %d of the %zu runs at N = %.0f had dt above the estimated stable step", warned, H.size(), Ns[n]);
     bool root = false;
     const double h_opt = optimal_width(H, S, S_exact, &root);
     ctx.note("  N = %4.0f: S(H) - S_exact from %+.4f (H = %.2f) to %+.4f (H = %.2f); H_opt = %.4f (%s) [%.1f s]", Ns[n],
@@ -143,8 +147,12 @@ void figure_7(FigureContext& ctx) {
   const char* styles[] = {"lines lw 2 dt 3 lc rgb '#d62728'", "lines lw 2 dt 2 lc rgb '#1f77b4'"};
   for (int r = 0; r < 2; ++r) {
     SphSolver solver({U, Flow::elongation(Pe)}, paper_sph_options(Ns[r], H, dt));
-    solver.on_warning = {};
+    std::string warning;
+    solver.on_warning = [&warning](const std::string& w) {
+      if (warning.empty()) warning = w;
+    };
     solver.advance_to(t_end);
+    if (!warning.empty()) ctx.note("    driver warning (N = %zu): %s", Ns[r], warning.c_str());
     const std::vector<double> values = solver.density_at(points);
     std::vector<double> psi(n_theta, 0.0);
     for (int k = 0; k < n_theta; ++k) {

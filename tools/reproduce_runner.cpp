@@ -90,7 +90,9 @@ Trajectory run_sph(const DoiModel& model, const SphOptions& options, double t_en
   Trajectory traj;
   const auto start = std::chrono::steady_clock::now();
   SphSolver solver(model, options);
-  solver.on_warning = {};  // the paper's Dt is used on purpose; the figures speak for the stability
+  solver.on_warning = [&traj](const std::string& w) {
+    if (traj.warning.empty()) traj.warning = w;
+  };
   TrajectoryRecorder recorder(traj);
   Fanout fan(recorder, extra);
   run_observed(solver, t_end, every, fan);

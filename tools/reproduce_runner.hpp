@@ -16,6 +16,8 @@ struct Trajectory {
   std::vector<double> t;
   std::vector<Eigen::Matrix3d> uu;
   double wall_seconds = 0;
+  /// The driver's first warning (e.g. dt above the estimated stable step), empty if none.
+  std::string warning;
 };
 
 class TrajectoryRecorder final : public Observer {
@@ -41,8 +43,8 @@ std::vector<double> quantity_series(const Trajectory& traj, Quantity q);
 SphOptions paper_sph_options(std::size_t N, double H, double dt, WidthMode width = WidthMode::adaptive);
 
 /// Run SPH from t = 0 to t_end, observing every `every` (also through `extra`, if given).
-/// Step-size warnings are silenced (the paper's Dt is used on purpose). A RuntimeFailure
-/// (divergence) propagates.
+/// The driver's warnings are kept in the trajectory (the paper's Dt is used on purpose, and a
+/// figure reports whether it was above the stable step). A RuntimeFailure (divergence) propagates.
 Trajectory run_sph(const DoiModel& model, const SphOptions& options, double t_end, double every,
                    Observer* extra = nullptr);
 

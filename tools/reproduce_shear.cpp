@@ -145,6 +145,7 @@ ShearResult run_shear_case(FigureContext& ctx, const ShearCase& c, std::size_t s
       ctx.check(scale_err <= 0.03, "%s (limit 3%%)", line);
     else
       ctx.note("  %s", line);
+    if (!traj.warning.empty()) ctx.note("    driver warning: %s", traj.warning.c_str());
     cols.push_back(quantity_series(traj, Quantity::uu_xx));
     header.push_back("uu_xx_N" + std::to_string(r.N) + "_H" + std::to_string(r.H).substr(0, 5));
     plot.curves.push_back({run_label(r), static_cast<int>(k) + 2, r.style});
