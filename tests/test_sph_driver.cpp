@@ -205,8 +205,8 @@ TEST_CASE("1- and 2-thread trajectories are bitwise identical") {
 }
 
 TEST_CASE("the stable-step estimate separates growing from decaying particle noise") {
-  // A quasi-uniform set at rest with fixed widths: explicit Euler below the estimated limit
-  // damps the lattice noise in ψ; well above it the fastest mode is amplified.
+  // A random uniform set at rest with fixed widths: explicit Euler below the estimated limit
+  // damps the noise in ψ; above it the fastest mode is amplified.
   auto spread_after = [](double factor) {
     SphOptions o = paper_options(3000, 0.12, 1.0);
     o.width = WidthMode::fixed;
@@ -216,7 +216,7 @@ TEST_CASE("the stable-step estimate separates growing from decaying particle noi
     o.dt = factor * probe.stable_step();
     SphSolver solver({0.0, Flow::rest()}, o);
     solver.on_warning = {};
-    for (int k = 0; k < 40; ++k) solver.step(o.dt);
+    for (int k = 0; k < 120; ++k) solver.step(o.dt);
     const auto& p = solver.particles();
     double lo = 1e300, hi = 0;
     for (double v : p.psi) {
@@ -225,9 +225,13 @@ TEST_CASE("the stable-step estimate separates growing from decaying particle noi
     }
     return (hi - lo) / (hi + lo);
   };
-  const double stable = spread_after(0.5), unstable = spread_after(2.0);
-  MESSAGE("relative psi spread after 40 steps: dt = 0.5 limit " << stable << ", 2 limit " << unstable);
-  CHECK(stable < unstable);
+  // The estimate is sharp, not merely safe: 20% below it the random-start noise in ψ (relative
+  // spread ~0.3) decays to < 1% in 120 steps; 25% above it the kernel-scale mode grows until the
+  // nonlinearity saturates it at O(0.3).
+  const double stable = spread_after(0.8), unstable = spread_after(1.25);
+  MESSAGE("relative psi spread after 120 steps: dt = 0.8 limit " << stable << ", 1.25 limit " << unstable);
+  CHECK(stable < 0.01);
+  CHECK(unstable > 0.1);
 }
 
 TEST_CASE("a fixed dt above the stable estimate warns; the warning names dt and the limit") {

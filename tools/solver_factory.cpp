@@ -63,7 +63,7 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
     s.dt = o.real("dt", 0.03, 0.0, 1e6, true, false, "a finite number in (0, 1e6]");
     s.tol = o.real("tol", 1e-6, 0.0, 1.0, true, false, "a number in (0, 1]");
     s.mean_field = parse_mean_field(o.choice("mean-field", "kernel", {"kernel", "particles"}));
-    s.pilot = parse_pilot_widths(o.choice("pilot", "fixed", {"fixed", "previous"}));
+    s.pilot = parse_pilot_widths(o.choice("pilot", "previous", {"previous", "fixed"}));
     s.seed = seed;
     s.init = init;
     return std::make_unique<SphSolver>(model, s);
@@ -94,7 +94,7 @@ void apply_defaults(Options& o, const std::string& method) {
       {"every", "0.1"},  {"seed", "1"},          {"init", "isotropic"}};
   if (method == "sph") {
     d.insert(d.end(), {{"N", "289"}, {"H", "0.6"}, {"width", "adaptive"}, {"kernel", "cusp"}, {"search", "cells"},
-                       {"integrator", "euler"}, {"dt", "0.03"}, {"tol", "1e-06"}, {"mean-field", "kernel"}, {"pilot", "fixed"}});
+                       {"integrator", "euler"}, {"dt", "0.03"}, {"tol", "1e-06"}, {"mean-field", "kernel"}, {"pilot", "previous"}});
   } else if (method == "spectral") {
     d.insert(d.end(), {{"L", "24"}, {"tol", "1e-10"}, {"perturb", "0"}});
   } else {

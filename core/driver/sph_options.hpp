@@ -35,7 +35,7 @@ struct SphOptions {
   std::uint64_t seed = 1;
   std::string init = "isotropic";       // isotropic | fibonacci | nematic-x | nematic-y | nematic-z
   MeanFieldSource mean_field = MeanFieldSource::kernel_moments;
-  PilotWidths pilot = PilotWidths::fixed;
+  PilotWidths pilot = PilotWidths::previous;
 
   /// Throws InvalidArgument naming the first bad field.
   void validate() const;

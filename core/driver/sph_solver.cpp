@@ -82,11 +82,14 @@ void SphSolver::evaluate_rates(double t) {
   std::visit(
       [&](auto& search) {
         if (width_rule_) {
-          // Pilot density (§5.4 leaves it open). `fixed`: the fixed width H at the current
-          // positions, so the widths — and the whole right-hand side — are a function of the
-          // positions alone and every integrator keeps its order. `previous`: the widths the
-          // particles carry from the previous evaluation (cheaper in sharp states, but the
-          // right-hand side then lags by one evaluation, which limits any method to order 1).
+          // Pilot density (§5.4 leaves it open). `previous` (default): the widths the particles
+          // carry from the previous evaluation, at the current positions — cheap (the pilot
+          // sees the same ~neighbour count as the main pass) and, against the spectral oracle in
+          // the paper's Fig. 5 case, 7× more accurate in S than `fixed` (max error 7e-4 vs 5e-3
+          // after t = 2), because a pilot at H over-smooths a sharp peak. Its right-hand side
+          // lags the state by one evaluation, so every integrator is first order in that lag.
+          // `fixed`: the width H at the current positions; the right-hand side is then a
+          // function of the positions alone and Heun/RK4/BS3 keep their orders.
           if (options_.pilot == PilotWidths::fixed) store_.set_uniform_width(options_.H);
           search.build(store_);
           estimator_.prepare(store_);

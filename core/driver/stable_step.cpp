@@ -1,5 +1,7 @@
 #include "core/driver/stable_step.hpp"
 
+#include <algorithm>
+
 namespace kinsph {
 
 double kernel_diffusion_rate_constant(KernelKind kind) {
@@ -12,7 +14,7 @@ double kernel_diffusion_rate_constant(KernelKind kind) {
 }
 
 double stable_step_estimate(KernelKind kind, IntegratorKind integrator, double h_min, double drift_rate_bound) {
-  const double lambda = kernel_diffusion_rate_constant(kind) / (h_min * h_min) + drift_rate_bound;
+  const double lambda = std::max(kernel_diffusion_rate_constant(kind) / (h_min * h_min), drift_rate_bound);
   return real_stability_limit(integrator) / lambda;
 }
 
