@@ -83,6 +83,11 @@ SphOptions paper_sph_options(std::size_t N, double H, double dt, WidthMode width
   s.kernel = KernelKind::cusp;
   s.init = "isotropic";
   s.seed = 1;
+  // Pinned, not the driver's default: the figures in docs/reproduction.md were made with the
+  // fixed-H pilot (the adaptive widths then depend on the positions alone). With the previous-
+  // widths pilot Fig. 4 (N = 129, Euler at Dt = 0.03) leaves the paper's 1% (+2.4%, −2.1% at
+  // H = 0.55, 0.5).
+  s.pilot = PilotWidths::fixed;
   return s;
 }
 

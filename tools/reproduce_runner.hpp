@@ -39,7 +39,8 @@ std::string to_string(Quantity q);
 double quantity_of(const Eigen::Matrix3d& uu, Quantity q);
 std::vector<double> quantity_series(const Trajectory& traj, Quantity q);
 
-/// The paper's SPH set-up (random isotropic start, Euler, cusp kernel, adaptive unless told).
+/// The paper's SPH set-up (random isotropic start, Euler, cusp kernel, adaptive unless told,
+/// pilot density at the fixed width H).
 SphOptions paper_sph_options(std::size_t N, double H, double dt, WidthMode width = WidthMode::adaptive);
 
 /// Run SPH from t = 0 to t_end, observing every `every` (also through `extra`, if given).
