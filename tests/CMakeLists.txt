@@ -23,12 +23,11 @@ add_test(NAME consumer_find_package
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)
 
 # The CLI tests run the kinsph binary itself.
-if(TARGET kinsph_cli AND TARGET test_cli)
-  add_dependencies(test_cli kinsph_cli)
-endif()
-if(TARGET kinsph_cli AND TARGET test_couette_cli)
-  add_dependencies(test_couette_cli kinsph_cli)
-endif()
+foreach(cli_test test_cli test_couette_cli test_reproduce_cli test_reproduce_output test_kill_restart test_checkpoint)
+  if(TARGET kinsph_cli AND TARGET ${cli_test})
+    add_dependencies(${cli_test} kinsph_cli)
+  endif()
+endforeach()
 
 # Distributed ensembles under mpirun (only with -DKINSPH_MPI=ON).
 if(KINSPH_MPI)
