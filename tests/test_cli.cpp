@@ -1,5 +1,7 @@
 // The kinsph command: output formats and one-line errors for each bad input.
 #include <doctest/doctest.h>
+
+#include "tests/cli_support.hpp"
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -12,27 +14,12 @@
 
 namespace {
 
-const std::string kBinary = std::string(KINSPH_BINARY_DIR) + "/kinsph";
 const std::string kScratch = std::string(KINSPH_BINARY_DIR) + "/tests/cli_scratch";
 
-struct Result {
-  int status;
-  std::string out, err;
-};
+using Result = kinsph_test::CliResult;
+using kinsph_test::slurp;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Result run(const std::string& args) {
-  std::system(("mkdir -p " + kScratch).c_str());
-  const std::string out = kScratch + "/stdout", err = kScratch + "/stderr";
-  const int raw = std::system((kBinary + " " + args + " >" + out + " 2>" + err + " </dev/null").c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
+Result run(const std::string& args) { return kinsph_test::run_kinsph(kScratch, args); }
 
 std::size_t count_lines(const std::string& s) {
   std::size_t n = 0;

@@ -1,6 +1,8 @@
 // The kinsph command's stress output and the couette sub-command: files, columns, values
 // against the library, and one-line errors for bad input.
 #include <doctest/doctest.h>
+
+#include "tests/cli_support.hpp"
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -17,27 +19,12 @@ using namespace kinsph;
 
 namespace {
 
-const std::string kBinary = std::string(KINSPH_BINARY_DIR) + "/kinsph";
 const std::string kScratch = std::string(KINSPH_BINARY_DIR) + "/tests/couette_cli_scratch";
 
-struct Result {
-  int status;
-  std::string err;
-};
+using Result = kinsph_test::CliResult;
+using kinsph_test::slurp;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Result run(const std::string& args) {
-  std::system(("mkdir -p " + kScratch).c_str());
-  const std::string err = kScratch + "/stderr";
-  const int raw = std::system((kBinary + " " + args + " >/dev/null 2>" + err + " </dev/null").c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(err)};
-}
+Result run(const std::string& args) { return kinsph_test::run_kinsph(kScratch, args); }
 
 struct Table {
   std::vector<std::string> header;

@@ -2,6 +2,8 @@
 // (Fig. 4: three runs of 129 particles), the convergence tool's arithmetic read back from its
 // CSV, and the VTK series (one file per output time, identical for 1 and 2 threads).
 #include <doctest/doctest.h>
+
+#include "tests/cli_support.hpp"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -14,27 +16,12 @@
 
 namespace {
 
-const std::string kBinary = std::string(KINSPH_BINARY_DIR) + "/kinsph";
 const std::string kScratch = std::string(KINSPH_BINARY_DIR) + "/tests/reproduce_cli_scratch";
 
-struct Result {
-  int status;
-  std::string out, err;
-};
+using Result = kinsph_test::CliResult;
+using kinsph_test::slurp;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Result run(const std::string& args) {
-  std::filesystem::create_directories(kScratch);
-  const std::string out = kScratch + "/stdout", err = kScratch + "/stderr";
-  const int raw = std::system((kBinary + " " + args + " >" + out + " 2>" + err + " </dev/null").c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
+Result run(const std::string& args) { return kinsph_test::run_kinsph(kScratch, args); }
 
 std::vector<std::vector<double>> read_csv(const std::string& path, std::string* header = nullptr) {
   std::ifstream in(path);
