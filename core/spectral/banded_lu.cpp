@@ -71,7 +71,7 @@ bool BandedLU::factorize() {
     const int last_col = row_end_[static_cast<std::size_t>(k)];
     const double inv = 1.0 / at(k, k);
     const double* pivot_row = &band_[static_cast<std::size_t>(k) * width_ + kl_];  // column k
-    double* multipliers = &multipliers_[static_cast<std::size_t>(k) * static_cast<std::size_t>(kl_)];
+    double* multipliers = multipliers_.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(kl_);
     for (int r = k + 1; r <= last_row; ++r) {
       double* row = &band_[static_cast<std::size_t>(r) * width_ + (k - r + kl_)];  // column k of row r
       const double factor = row[0] * inv;
@@ -96,7 +96,7 @@ void BandedLU::solve_in_place(double* b) const {
     const double bk = b[k];
     if (bk == 0.0) continue;
     const int count = col_end_[static_cast<std::size_t>(k)] - k;
-    const double* multipliers = &multipliers_[static_cast<std::size_t>(k) * static_cast<std::size_t>(kl_)];
+    const double* multipliers = multipliers_.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(kl_);
     double* target = b + k + 1;
     for (int r = 0; r < count; ++r) target[r] -= multipliers[r] * bk;
   }
