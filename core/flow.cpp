@@ -49,12 +49,14 @@ Flow Flow::shear(double Pe) { return Flow(shear_kappa(Pe), "shear"); }
 
 Flow Flow::start_up(const Eigen::Matrix3d& kappa, double t_on) {
   check_traceless(kappa);
+  if (!std::isfinite(t_on)) throw_invalid("t_on", t_on, "a finite time");
   return Flow([kappa, t_on](double t) -> Eigen::Matrix3d { return t < t_on ? Eigen::Matrix3d::Zero() : kappa; },
               "start-up");
 }
 
 Flow Flow::cessation(const Eigen::Matrix3d& kappa, double t_off) {
   check_traceless(kappa);
+  if (!std::isfinite(t_off)) throw_invalid("t_off", t_off, "a finite time");
   return Flow([kappa, t_off](double t) -> Eigen::Matrix3d { return t < t_off ? kappa : Eigen::Matrix3d::Zero(); },
               "cessation");
 }
@@ -62,6 +64,7 @@ Flow Flow::cessation(const Eigen::Matrix3d& kappa, double t_off) {
 Flow Flow::step_rate(const Eigen::Matrix3d& kappa1, const Eigen::Matrix3d& kappa2, double t_step) {
   check_traceless(kappa1, "kappa1");
   check_traceless(kappa2, "kappa2");
+  if (!std::isfinite(t_step)) throw_invalid("t_step", t_step, "a finite time");
   return Flow([kappa1, kappa2, t_step](double t) -> Eigen::Matrix3d { return t < t_step ? kappa1 : kappa2; },
               "step-rate");
 }

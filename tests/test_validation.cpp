@@ -182,3 +182,26 @@ TEST_CASE("each bad input class throws InvalidArgument naming the parameter and 
     CHECK_MESSAGE(thrown, "no InvalidArgument for " << c.label);
   }
 }
+
+TEST_CASE("reference solvers refuse a negative U; flow schedules refuse a non-finite switching time") {
+  using namespace kinsph;
+  try {
+    SpectralSolver s({-1.0, Flow::rest()}, SpectralOptions{});
+    FAIL("spectral accepted U = -1");
+  } catch (const InvalidArgument& e) {
+    CHECK(e.parameter() == "U");
+  }
+  try {
+    BrownianOptions b;
+    b.N = 10;
+    BrownianSolver s({-1.0, Flow::rest()}, b);
+    FAIL("bd accepted U = -1");
+  } catch (const InvalidArgument& e) {
+    CHECK(e.parameter() == "U");
+  }
+  const Eigen::Matrix3d k = shear_kappa(1.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(Flow::start_up(k, inf), InvalidArgument);
+  CHECK_THROWS_AS(Flow::cessation(k, std::nan("")), InvalidArgument);
+  CHECK_THROWS_AS(Flow::step_rate(k, k, inf), InvalidArgument);
+}

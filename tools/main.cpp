@@ -18,6 +18,7 @@ const char* kUsage =
     "             [--dt 0.03] [--t-end 10] [--every 0.1] [--seed 1]\n"
     "             [--init isotropic|fibonacci|nematic-x|nematic-y|nematic-z] [--mean-field kernel|particles]\n"
     "             [--pilot fixed|previous] [--vtk DIR (SPH particles with psi, h: DIR/particles_NNNN.vtk)]\n"
+    "             [--checkpoint FILE [--checkpoint-every T]] [--restart FILE [--t-end T]]\n"
     "             [--L 24] [--perturb EPS] [--threads N] [--out run.csv] [--summary run.json] [--quiet]\n"
     "  kinsph exact --U 7.5 --Pe 2 [--profile psi.csv] [--points 361]\n"
     "  kinsph compare [run options, --method sph|bd] [--oracle-L 32] [--oracle-tol 1e-10] [--from T]\n"

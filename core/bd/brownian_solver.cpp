@@ -23,7 +23,7 @@ BrownianOptions checked(BrownianOptions o) {
 }
 
 DoiModel checked(DoiModel m) {
-  if (!std::isfinite(m.U)) throw_invalid("U", m.U, "a finite number");
+  if (!std::isfinite(m.U) || m.U < 0.0) throw_invalid("U", m.U, "a finite number >= 0");
   return m;
 }
 

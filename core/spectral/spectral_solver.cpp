@@ -24,7 +24,7 @@ void check_options(const DoiModel& model, const SpectralOptions& o) {
   if (o.init != "isotropic" && o.init != "nematic-x" && o.init != "nematic-y" && o.init != "nematic-z")
     throw_invalid("init", o.init, "isotropic | nematic-x | nematic-y | nematic-z");
   if (!(std::abs(o.perturb) <= 0.1)) throw_invalid("perturb", o.perturb, "a number with |perturb| <= 0.1");
-  if (!std::isfinite(model.U)) throw_invalid("U", model.U, "a finite number");
+  if (!std::isfinite(model.U) || model.U < 0.0) throw_invalid("U", model.U, "a finite number >= 0");
 }
 
 Eigen::VectorXd initial_coefficients(const DoiModel& model, const SpectralOptions& o) {

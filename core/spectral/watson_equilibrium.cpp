@@ -24,7 +24,7 @@ double rest_nematic_watson_kappa(double U) {
   // Pe = 0 is the rest state; its branches come sorted by S, the stable nematic first.
   const std::vector<ElongationSteadyState> branches = elongation_steady_states(U, 0.0);
   if (branches.empty() || !(branches.front().S > 1e-8))
-    throw_invalid("U", U, "U above the rest-nematic threshold (about 4.4856) for a nematic initial state");
+    throw_invalid("U", U, "U above the rest-nematic threshold (about 4.48766) for a nematic initial state");
   return branches.front().watson_kappa;
 }
 
