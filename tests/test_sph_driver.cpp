@@ -68,22 +68,23 @@ SphOptions paper_options(std::size_t N, double H, double dt) {
 
 }  // namespace
 
+// Steady S of the paper's elongation case (U 7.5, Pe 2, H 0.6, Dt 0.03, Euler): mean over t ∈ [6, 10].
+double paper_elongation_steady_S(std::size_t N) {
+  SphSolver solver({7.5, Flow::elongation(2.0)}, paper_options(N, 0.6, 0.03));
+  solver.on_warning = {};
+  return mean_after(run_S(solver, 10.0, 0.1), 6.0);
+}
+
 TEST_CASE("paper Fig. 5: elongation U=7.5 Pe=2 N=289 H=0.6 Dt=0.03 reaches the exact S within 1%") {
   const double exact = elongation_steady_state(7.5, 2.0).S;
-  SphSolver solver({7.5, Flow::elongation(2.0)}, paper_options(289, 0.6, 0.03));
-  solver.on_warning = {};
-  const auto tr = run_S(solver, 10.0, 0.1);
-  const double steady = mean_after(tr, 6.0);
+  const double steady = paper_elongation_steady_S(289);
   MESSAGE("steady S = " << steady << ", exact " << exact);
   CHECK(std::abs(steady - exact) < 0.01 * exact);  // the paper's stated accuracy for this case
 }
 
 TEST_CASE("paper Fig. 4: elongation with N=129 reaches the exact S within 1.5%") {
   const double exact = elongation_steady_state(7.5, 2.0).S;
-  SphSolver solver({7.5, Flow::elongation(2.0)}, paper_options(129, 0.6, 0.03));
-  solver.on_warning = {};
-  const auto tr = run_S(solver, 10.0, 0.1);
-  const double steady = mean_after(tr, 6.0);
+  const double steady = paper_elongation_steady_S(129);
   MESSAGE("steady S = " << steady << ", exact " << exact);
   CHECK(std::abs(steady - exact) < 0.015 * exact);
 }
