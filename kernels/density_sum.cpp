@@ -32,43 +32,31 @@ void DensityEstimator::prepare(const ParticleStore& store) {
     if (!(h > 0.0 && h <= std::numbers::pi / 4)) throw_invalid("store.h", h, "0 < h <= pi/4");
   }
   width_.assign(store.h.begin(), store.h.end());
-  inv_scale_.resize(n);
-  weight_.resize(n);
-  grad_weight_.resize(n);
+  scale_weight_.resize(2 * n);
   const double inv_2n = 0.5 / static_cast<double>(n);
   const bool chordal = kind_ == KernelKind::wendland;
-  auto constants = [&](double h, double& inv_scale, double& weight, double& grad_weight) {
-    weight = inv_2n / kernel_normalisation(kind_, h);
-    if (chordal) {
-      // q = chord/sin h; ∂K/∂q / chord = −5(1 − q/2)³ / sin h (pair_sums.hpp).
-      const double s = std::sin(h);
-      inv_scale = 1.0 / s;
-      grad_weight = 5.0 * weight / (s * s);
-    } else {
-      inv_scale = 1.0 / h;
-      grad_weight = weight / h;
-    }
+  // q = θ/h (cusp, spline) or chord/sin h (Wendland: ∂K/∂q / chord = −5(1 − q/2)³ / sin h).
+  auto constants = [&](double h, double* sw) {
+    sw[0] = chordal ? 1.0 / std::sin(h) : 1.0 / h;
+    sw[1] = inv_2n / kernel_normalisation(kind_, h);
   };
   const bool uniform = std::all_of(width_.begin(), width_.end(), [&](double h) { return h == width_[0]; });
   if (uniform) {
-    double a, b, c;
-    constants(width_[0], a, b, c);
-    std::fill(inv_scale_.begin(), inv_scale_.end(), a);
-    std::fill(weight_.begin(), weight_.end(), b);
-    std::fill(grad_weight_.begin(), grad_weight_.end(), c);
+    double sw[2];
+    constants(width_[0], sw);
+    for (std::size_t j = 0; j < n; ++j) scale_weight_[2 * j] = sw[0], scale_weight_[2 * j + 1] = sw[1];
     return;
   }
   const auto count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t j = 0; j < count; ++j) constants(width_[j], inv_scale_[j], weight_[j], grad_weight_[j]);
+  for (std::ptrdiff_t j = 0; j < count; ++j) constants(width_[j], &scale_weight_[2 * j]);
 }
 
 pair_sums::Sources DensityEstimator::sources_for(const ParticleStore& store) const {
   const std::size_t n = store.size();
   if (n != width_.size() || std::memcmp(store.h.data(), width_.data(), n * sizeof(double)) != 0)
     throw_invalid("store", n, "the store last passed to prepare(), with the same widths and order");
-  return {store.x.data(),      store.y.data(),      store.z.data(),          store.cos_support.data(),
-          inv_scale_.data(),   weight_.data(),      grad_weight_.data()};
+  return {store.x.data(), store.y.data(), store.z.data(), store.cos_support.data(), scale_weight_.data()};
 }
 
 pair_sums::RangeFunction DensityEstimator::range_function(bool gradient) const noexcept {

@@ -84,9 +84,31 @@ class DensityEstimator {
 
   KernelKind kind_;
   const pair_sums::RangeFunctions* functions_;
-  AlignedVector<double> width_, inv_scale_, weight_, grad_weight_;
+  AlignedVector<double> width_, scale_weight_;  // scale_weight_: {s_j, w_j} per slot (pair_sums.hpp)
   mutable std::uint64_t pairs_ = 0;
 };
+
+namespace density_detail {
+/// The sums of one query: its candidate ranges collected on the stack (flushed to the range
+/// function every `capacity` ranges, a fixed point in the range order) and summed in order.
+template <class Search>
+pair_sums::Sums query_sum(const Search& search, pair_sums::RangeFunction sum_range, const pair_sums::Sources& src,
+                          double ux, double uy, double uz) {
+  constexpr std::size_t capacity = 256;
+  pair_sums::SlotRange ranges[capacity];
+  std::size_t count = 0;
+  pair_sums::Sums s;
+  search.for_each_candidate_range(ux, uy, uz, [&](std::size_t b, std::size_t e) {
+    if (count == capacity) {
+      sum_range(src, ranges, count, ux, uy, uz, s);
+      count = 0;
+    }
+    ranges[count++] = {b, e};
+  });
+  sum_range(src, ranges, count, ux, uy, uz, s);
+  return s;
+}
+}  // namespace density_detail
 
 template <bool Gradient, class Search>
 void DensityEstimator::run_at_particles(const Search& search, ParticleStore& store) const {
@@ -106,9 +128,7 @@ void DensityEstimator::run_at_particles(const Search& search, ParticleStore& sto
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const double ux = x[i], uy = y[i], uz = z[i];
-    pair_sums::Sums s;
-    search.for_each_candidate_range(ux, uy, uz,
-                                    [&](std::size_t b, std::size_t e) { sum_range(src, b, e, ux, uy, uz, s); });
+    const pair_sums::Sums s = density_detail::query_sum(search, sum_range, src, ux, uy, uz);
     psi[i] = s.psi;
     if constexpr (Gradient) {
       // Σ g (v − (u·v)u) = −T + (R/2) u   (pair_sums.hpp).
@@ -137,9 +157,7 @@ void DensityEstimator::run_at_points(const Search& search, const ParticleStore& 
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const double ux = points[i].x(), uy = points[i].y(), uz = points[i].z();
-    pair_sums::Sums s;
-    search.for_each_candidate_range(ux, uy, uz,
-                                    [&](std::size_t b, std::size_t e) { sum_range(src, b, e, ux, uy, uz, s); });
+    const pair_sums::Sums s = density_detail::query_sum(search, sum_range, src, ux, uy, uz);
     out[i] = s.psi;
     if constexpr (Gradient)
       gradient[i] = Eigen::Vector3d(0.5 * s.radial * ux - s.tx, 0.5 * s.radial * uy - s.ty,

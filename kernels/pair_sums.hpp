@@ -1,7 +1,7 @@
 #pragma once
-// The hot loops of the SPH estimates: the kernel sum of one query point u over one contiguous
-// slot range [begin, end) of source particles (scatter form, ghosts folded in). A search hands
-// these ranges to DensityEstimator, which calls one of these per range and per query.
+// The hot loops of the SPH estimates: the kernel sum of one query point u over the contiguous
+// slot ranges [begin, end) of source particles that a search names for it (scatter form, ghosts
+// folded in). DensityEstimator collects a query's ranges and calls one of these once per query.
 //
 // Per pair (all lanes computed, then blended by the support mask; no other branch):
 //   d = u·u_j; s = sign d (the nearer of j and its ghost −u_j, since h_j ≤ π/4 at most one
@@ -31,9 +31,10 @@ struct Sources {
   const double* y;
   const double* z;
   const double* cos_support;  // cos(2 h_j)
-  const double* inv_scale;    // 1/h_j (cusp, spline) or 1/sin h_j (Wendland)
-  const double* weight;       // 1/(2N A(h_j))
-  const double* grad_weight;  // weight/h_j (cusp, spline) or 5·weight/sin²h_j (Wendland)
+  // Interleaved pairs {s_j, w_j}: s_j = 1/h_j (cusp, spline) or 1/sin h_j (Wendland), the weight
+  // w_j = 1/(2N A(h_j)). Side by side because pass 2 gathers both for each kept pair: one cache
+  // line, not two. The gradient weight is derived: w_j·s_j (cusp, spline), 5·w_j·s_j² (Wendland).
+  const double* scale_weight;
 };
 
 /// Partial sums for one query point; `pairs` counts kept (in-support) pairs.
@@ -44,9 +45,15 @@ struct Sums {
   double pairs = 0.0;  // a double so that the vector loop reduces it like the others
 };
 
-/// Adds the sums of query u over the source slots [begin, end) to `out`.
-using RangeFunction = void (*)(const Sources& sources, std::size_t begin, std::size_t end, double ux, double uy,
-                               double uz, Sums& out) noexcept;
+/// A contiguous run of source slots [begin, end).
+struct SlotRange {
+  std::size_t begin, end;
+};
+
+/// Adds the sums of query u over the source slots of ranges[0, range_count) to `out` (all of a
+/// query's ranges in one call: the kept pairs of short ranges fill whole vectors together).
+using RangeFunction = void (*)(const Sources& sources, const SlotRange* ranges, std::size_t range_count, double ux,
+                               double uy, double uz, Sums& out) noexcept;
 
 /// One range function per kernel shape, density only or density and gradient.
 struct RangeFunctions {

@@ -9,14 +9,18 @@
 // instruction set only — never of the thread count.
 //
 // Per candidate (pass 1): 4 loads, 3 FMA for u·u_j, |·| and a compare against cos(2h_j) — the
-// mask — then a branch-free compaction of the kept slots (AVX-512: one register compress per 8).
-// Per kept pair (pass 2, lanes all valid): 6 gathered loads, u·u_j again for the sign fold
-// (3 FMA, 2 bit ops), chord (3 FMA + 3 FMA), one packed sqrt; cusp/spline: cos(θ/2) (1 sqrt),
-// asin (degree-12 polynomial: 13 FMA, 2 blends), the shape (≈5 FMA, spline 2 blends), one
-// division for 1/sin θ; then 5 accumulations. Wendland: no asin, no second sqrt, no division.
-// Checked in the assembly (objdump of pair_sums.cpp.o, GCC 12 -O3): the AVX-512 cusp gradient
-// sum is 536 instructions, 134 on zmm registers; its kept-pair loop issues 2 vsqrtpd zmm and
-// one masked vdivpd zmm per 8 pairs, and 31 FMAs over both passes; no scalar libm call.
+// mask — then a branch-free compaction of the kept slots (AVX-512: one register compress per 8,
+// masked loads for a range's last vector, four vectors per loop test).
+// Per kept pair (pass 2, lanes all valid): 5 gathered loads ({1/h_j, w_j} side by side), u·u_j
+// again for the sign fold (3 FMA, 2 bit ops), chord (3 FMA + 3 FMA), one packed sqrt;
+// cusp/spline: cos(θ/2) (1 sqrt), asin (degree-12 polynomial by Estrin: 13 FMA/mul on a chain 4
+// deep, 2 blends), the shape (≈5 FMA, spline 2 blends), one division for w_j/(h_j sin θ) issued
+// beside the asin; then 5 accumulations. Wendland: no asin, no second sqrt, no division.
+// The kept-pair loop is latency-bound (Horner's 13-deep chain cost 10–20 % of the rate, measured).
+// The kept pairs of all of a query's ranges share one buffer, so pass 2 runs on full vectors.
+// Checked in the assembly (objdump -dr of pair_sums.cpp.o, GCC 12 -O3): the kept-pair loop
+// (inlined at each of its call sites) issues 2 vsqrtpd zmm and one vdivpd zmm per 8 pairs; the
+// function calls nothing (no libm, no memset).
 
 #ifndef KINSPH_PAIR_LANES
 #error "define KINSPH_PAIR_LANES before including kernels/pair_sums_body.hpp"
@@ -67,10 +71,17 @@ inline Vec asin_half_chord(Vec t, Vec cos_half) noexcept {
   const Mask far = t > 0.5;
   const Vec x = select(far, (t - cos_half) * inv_sqrt2, t);
   const Vec s = x * x;
-  Vec p = splat(fast_math_detail::asin_poly[0]);
-  for (int k = 1; k < 13; ++k) p = p * s + fast_math_detail::asin_poly[k];
-  const Vec r = x + x * (s * p);
-  return select(far, quarter_pi + r, r);
+  // Estrin's scheme, not Horner's: the same degree-12 polynomial in s with a dependency chain of
+  // 4 multiply-adds instead of 13, so the kept-pair loop (which is latency- not throughput-bound:
+  // the out-of-order window holds only a couple of its iterations) is not serialised on it.
+  constexpr const double* a = fast_math_detail::asin_poly;  // a[k]: coefficient of s^(12 − k)
+  const Vec s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
+  const Vec e0 = a[12] + a[11] * s, e1 = a[10] + a[9] * s, e2 = a[8] + a[7] * s, e3 = a[6] + a[5] * s,
+            e4 = a[4] + a[3] * s, e5 = a[2] + a[1] * s;
+  const Vec f0 = e0 + e1 * s2, f1 = e2 + e3 * s2, f2 = e4 + e5 * s2;
+  const Vec p = (f0 + f1 * s4) + (f2 + a[0] * s4) * s8;
+  // The π/4 offset joins before the last multiply-add, off the dependency chain.
+  return x * (s * p) + select(far, quarter_pi + x, x);
 }
 
 struct CuspShape {
@@ -138,33 +149,38 @@ struct Accumulators {
 /// Padding lanes carry weight 0 and add nothing.
 template <class Shape, bool Gradient>
 [[gnu::always_inline]] inline void kept_step(const double* x, const double* y, const double* z,
-                                             const double* inv_scale, const double* weight,
-                                             const double* grad_weight, Vec ux, Vec uy, Vec uz,
-                                             Accumulators& acc) noexcept {
+                                             const double* inv_scale, const double* weight, Vec ux, Vec uy,
+                                             Vec uz, Accumulators& acc) noexcept {
   const Vec xj = load(x), yj = load(y), zj = load(z);
   const Vec sign = unit_sign(ux * xj + uy * yj + uz * zj);
   const Vec ex = ux - sign * xj;
   const Vec ey = uy - sign * yj;
   const Vec ez = uz - sign * zj;
-  const Vec c2 = ex * ex + ey * ey + ez * ez;
+  const Vec c2 = (ex * ex + ey * ey) + ez * ez;
   const Vec c = vsqrt(c2);
   Vec k, g{};
   if constexpr (Shape::angular) {
     const Vec cos_half = vsqrt(1.0 - 0.25 * c2);
-    const Vec q = 2.0 * asin_half_chord(0.5 * c, cos_half) * load(inv_scale);
+    // The division by sin θ is issued here, beside the asin, so that its latency overlaps the
+    // polynomial's rather than adding to the chain (the loop is latency-bound).
+    Vec grad_scale{};
+    Mask apart{};
+    if constexpr (Gradient) {
+      apart = c2 > 0.0;
+      const Vec sin_theta = select(apart, c * cos_half, splat(1.0));
+      grad_scale = select(apart, load(weight) * load(inv_scale) / sin_theta, Vec{});
+    }
+    const Vec two_inv = 2.0 * load(inv_scale);
+    const Vec q = asin_half_chord(0.5 * c, cos_half) * two_inv;
     Vec minus_dk;
     Shape::eval(q, k, minus_dk);
-    if constexpr (Gradient) {
-      const Mask apart = c2 > 0.0;
-      const Vec sin_theta = select(apart, c * cos_half, splat(1.0));
-      g = select(apart, load(grad_weight) * minus_dk / sin_theta, Vec{});
-    }
+    if constexpr (Gradient) g = grad_scale * minus_dk;
   } else {
     const Vec q = c * load(inv_scale);
     const Vec r = 1.0 - 0.5 * q;
     const Vec r3 = r * r * r;
     k = r3 * r * (1.0 + 2.0 * q);
-    if constexpr (Gradient) g = load(grad_weight) * r3;
+    if constexpr (Gradient) g = (5.0 * load(weight)) * (load(inv_scale) * load(inv_scale)) * r3;
   }
   acc.psi += load(weight) * k;
   if constexpr (Gradient) {
@@ -175,54 +191,121 @@ template <class Shape, bool Gradient>
   }
 }
 
-// Candidates are taken in batches: pass 1 tests the support for a whole batch (3 FMA and a
-// compare per candidate) and compacts the kept slots; pass 2 gathers the kept sources into
-// contiguous buffers and evaluates the kernel only there. A cell-list query keeps 15–60 % of
-// its candidates, so the transcendental part runs on kept pairs only.
+// Candidates are taken in batches across all of a query's ranges: pass 1 tests the support of
+// every candidate (3 FMA and a compare) and appends the kept slots to one buffer; when it holds
+// `batch` slots, pass 2 gathers those sources into contiguous buffers and evaluates the kernel
+// there, in full vectors. A cell-list query visits dozens of short ranges (a few cells each,
+// 10–50 candidates, a third of them kept), so taking ranges one by one would spend most of pass 2
+// on padding lanes and on per-range horizontal sums; here a query pads at most one vector and
+// sums its lanes once. The order of the pairs is fixed by the ranges, not by the thread.
 inline constexpr std::size_t batch = 512;
 
+/// The kept pairs of a query awaiting pass 2, as contiguous source arrays (room for `batch` plus
+/// two vectors, since an append may write a whole vector past the count).
+struct KeptBuffer {
+  static constexpr std::size_t capacity = batch + 5 * lanes;
+  alignas(64) std::int64_t idx[capacity];
+  alignas(64) double x[capacity], y[capacity], z[capacity], inv[capacity], w[capacity];
+  std::size_t count = 0;
+
+  [[gnu::always_inline]] void append(Mask keep, std::size_t j) noexcept { compact(keep, j, idx, count); }
+  /// Gathers the sources of idx[from, to) into the arrays.
+  void gather(const Sources& src, std::size_t from, std::size_t to) noexcept {
+    for (std::size_t k = from; k < to; ++k) {
+      const auto s = static_cast<std::size_t>(idx[k]);
+      x[k] = src.x[s], y[k] = src.y[s], z[k] = src.z[s];
+      inv[k] = src.scale_weight[2 * s], w[k] = src.scale_weight[2 * s + 1];
+    }
+  }
+  void move_tail(std::size_t from) noexcept {
+    for (std::size_t k = from; k < count; ++k) idx[k - from] = idx[k];
+    count -= from;
+  }
+};
+
 template <class Shape, bool Gradient>
-void accumulate(const Sources& src, std::size_t begin, std::size_t end, double ux, double uy, double uz,
-                Sums& out) noexcept {
+void accumulate(const Sources& src, const SlotRange* ranges, std::size_t range_count, double ux, double uy,
+                double uz, Sums& out) noexcept {
   const Vec vx = splat(ux), vy = splat(uy), vz = splat(uz);
-  alignas(64) std::int64_t idx[batch + lanes];
-  alignas(64) double bx[batch + lanes], by[batch + lanes], bz[batch + lanes], binv[batch + lanes],
-      bw[batch + lanes], bgw[batch + lanes];
+  KeptBuffer buf;
   Accumulators acc;
   std::size_t kept = 0;
-  for (std::size_t b0 = begin; b0 < end; b0 += batch) {
-    const std::size_t b1 = std::min(end, b0 + batch);
-    std::size_t count = 0, j = b0;
-    for (; j + lanes <= b1; j += lanes)
-      compact(support_mask(src.x + j, src.y + j, src.z + j, src.cos_support + j, vx, vy, vz), j, idx, count);
-    if (j < b1) {
-      // The remainder, padded with lanes that never pass (cos_support = 2 > |d|): the same
-      // vector arithmetic as the full lanes, so a pair's fate never depends on its position.
+  auto evaluate = [&](std::size_t n) {  // pass 2 over buf[0, n), n a multiple of lanes
+    for (std::size_t k = 0; k < n; k += lanes)
+      kept_step<Shape, Gradient>(buf.x + k, buf.y + k, buf.z + k, buf.inv + k, buf.w + k, vx, vy, vz, acc);
+  };
+  auto flush_full_vectors = [&] {
+    const std::size_t full = buf.count / lanes * lanes;
+    buf.gather(src, 0, full);
+    evaluate(full);
+    kept += full;
+    buf.move_tail(full);
+  };
+#if KINSPH_PAIR_LANES == 8
+  // AVX-512: one loop per range, the last vector's missing lanes masked off at the load (masked
+  // loads cost what plain ones do and never fault), so a range costs one loop exit and no
+  // separate remainder branch: ranges are short, and their branches are what mispredicts.
+  const __m512d qx = _mm512_set1_pd(ux), qy = _mm512_set1_pd(uy), qz = _mm512_set1_pd(uz);
+  const __m512d two = _mm512_set1_pd(2.0);
+  const __m512i iota = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
+  for (std::size_t r = 0; r < range_count; ++r) {
+    const std::size_t end = ranges[r].end;
+    auto test = [&](std::size_t j, __mmask8 live) {
+      const __m512d d = _mm512_fmadd_pd(
+          qz, _mm512_maskz_loadu_pd(live, src.z + j),
+          _mm512_fmadd_pd(qy, _mm512_maskz_loadu_pd(live, src.y + j), _mm512_mul_pd(qx, _mm512_maskz_loadu_pd(live, src.x + j))));
+      const __m512d cs = _mm512_mask_loadu_pd(two, live, src.cos_support + j);
+      const __mmask8 bits = _mm512_cmp_pd_mask(_mm512_abs_pd(d), cs, _CMP_GT_OQ);
+      const __m512i slots = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(j)), iota);
+      _mm512_storeu_si512(buf.idx + buf.count, _mm512_maskz_compress_epi64(bits, slots));
+      buf.count += static_cast<std::size_t>(__builtin_popcount(bits));
+    };
+    std::size_t j = ranges[r].begin;
+    for (; j + 4 * lanes <= end; j += 4 * lanes) {  // four vectors per flush test
+      test(j, 0xFF);
+      test(j + lanes, 0xFF);
+      test(j + 2 * lanes, 0xFF);
+      test(j + 3 * lanes, 0xFF);
+      if (buf.count >= batch) flush_full_vectors();
+    }
+    for (; j < end; j += lanes) {
+      const std::size_t left = end - j;
+      test(j, static_cast<__mmask8>(left >= lanes ? 0xFFu : (1u << left) - 1u));
+      if (buf.count >= batch) flush_full_vectors();
+    }
+  }
+#else
+  for (std::size_t r = 0; r < range_count; ++r) {
+    const std::size_t end = ranges[r].end;
+    std::size_t j = ranges[r].begin;
+    for (; j + lanes <= end; j += lanes) {
+      buf.append(support_mask(src.x + j, src.y + j, src.z + j, src.cos_support + j, vx, vy, vz), j);
+      if (buf.count >= batch) flush_full_vectors();
+    }
+    if (j < end) {
+      // The remainder: lanes past the range never pass (cos_support = 2 > |d|), with the same
+      // vector arithmetic as full lanes, so a pair's fate never depends on its position.
       alignas(64) double px[lanes] = {}, py[lanes] = {}, pz[lanes] = {}, pcs[lanes];
       for (std::size_t l = 0; l < lanes; ++l) {
-        const bool real = j + l < b1;
+        const bool real = j + l < end;
         px[l] = real ? src.x[j + l] : 0.0;
         py[l] = real ? src.y[j + l] : 0.0;
         pz[l] = real ? src.z[j + l] : 0.0;
         pcs[l] = real ? src.cos_support[j + l] : 2.0;
       }
-      compact(support_mask(px, py, pz, pcs, vx, vy, vz), j, idx, count);
+      buf.append(support_mask(px, py, pz, pcs, vx, vy, vz), j);
+      if (buf.count >= batch) flush_full_vectors();
     }
-    for (std::size_t k = 0; k < count; ++k) {
-      const auto s = static_cast<std::size_t>(idx[k]);
-      bx[k] = src.x[s];
-      by[k] = src.y[s];
-      bz[k] = src.z[s];
-      binv[k] = src.inv_scale[s];
-      bw[k] = src.weight[s];
-      bgw[k] = src.grad_weight[s];
-    }
-    const std::size_t padded = (count + lanes - 1) / lanes * lanes;
-    for (std::size_t k = count; k < padded; ++k) bx[k] = by[k] = bz[k] = binv[k] = bw[k] = bgw[k] = 0.0;
-    for (std::size_t k = 0; k < padded; k += lanes)
-      kept_step<Shape, Gradient>(bx + k, by + k, bz + k, binv + k, bw + k, bgw + k, vx, vy, vz, acc);
-    kept += count;
   }
+#endif
+  // The last partial vector: padding lanes carry weight 0 (and a finite position) and add nothing.
+  const std::size_t n = buf.count, padded = (n + lanes - 1) / lanes * lanes;
+  buf.gather(src, 0, n);
+  // One zero vector per array at the end (the buffers have room past any final count): no memset.
+  const Vec zero{};
+  for (double* a : {buf.x, buf.y, buf.z, buf.inv, buf.w}) __builtin_memcpy(a + n, &zero, sizeof zero);
+  evaluate(padded);
+  kept += n;
   out.psi += horizontal_sum(acc.psi);
   out.pairs += static_cast<double>(kept);
   if constexpr (Gradient) {
