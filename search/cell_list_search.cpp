@@ -91,9 +91,13 @@ void CellListSearch::build(ParticleStore& store) {
     ++cell_start_[key[j] + 1];
   }
   for (std::size_t c = 0; c < total_cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  // Permute with the cell starts themselves as insertion cursors (each ends at the next cell's
+  // start), then shift them back by one cell: no second per-cell array (4 B per cell, up to
+  // 32 B per particle at the cell cap).
   order_.resize(n);
-  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t j = 0; j < n; ++j) order_[fill_[key[j]]++] = static_cast<std::uint32_t>(j);
+  for (std::size_t j = 0; j < n; ++j) order_[cell_start_[key[j]]++] = static_cast<std::uint32_t>(j);
+  for (std::size_t c = total_cells; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
+  cell_start_[0] = 0;
   store.reorder(order_);
   n_ = n;
 }

@@ -139,7 +139,7 @@ class CellListSearch {
   search_detail::WidthClasses classes_scratch_;
   std::vector<std::array<double, 3>> folded_;
   std::vector<std::size_t> key_;
-  std::vector<std::uint32_t> order_, fill_;
+  std::vector<std::uint32_t> order_;
 };
 
 }  // namespace kinsph

@@ -25,10 +25,11 @@ void classify_widths(const ParticleStore& store, WidthClasses& wc) {
   for (std::size_t j = 0; j < n; ++j) widest = std::max(widest, padded_chord_reach(store.cos_support[j]));
   for (std::size_t j = 0; j < n; ++j) {
     const double r = padded_chord_reach(store.cos_support[j]);
-    // frexp gives widest/r = m·2^e with m in [0.5, 1): floor(log2(widest/r)) = e − 1, exactly
-    // and identically on every machine (no log2 rounding at class boundaries).
+    // frexp gives (widest/r)² = m·2^e with m in [0.5, 1): floor(log2((widest/r)²)) = e − 1,
+    // identically on every machine (no log2 rounding at class boundaries).
     int e = 0;
-    std::frexp(widest / r, &e);
+    const double ratio = widest / r;
+    std::frexp(ratio * ratio, &e);
     const int k = std::clamp(e - 1, 0, max_width_classes - 1);
     wc.class_of[j] = static_cast<std::uint8_t>(k);
     wc.reach[k] = std::max(wc.reach[k], r);

@@ -1,8 +1,9 @@
 #pragma once
 // Width classes shared by the projection and cell searches. A scatter search must reach as far
 // as the widest source it might meet; with one reach for all, a handful of h = π/4 particles
-// would make every query scan most of the sphere. Binning sources by powers of two of their
-// reach and querying each class with its own reach bounds the waste to a factor 2 per class.
+// would make every query scan most of the sphere. Binning sources by powers of √2 of their
+// reach and querying each class with its own reach bounds the waste to a factor 2 in support
+// area per class (powers of 2 measured 4.5 candidates per kept pair on a κ = 50 nematic).
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -12,7 +13,7 @@
 
 namespace kinsph::search_detail {
 
-inline constexpr int max_width_classes = 12;
+inline constexpr int max_width_classes = 24;
 
 /// Chord radius of j's support: u·u_j > c  ⟺  |u − u_j|² < 2 − 2c (for unit vectors).
 /// The 1e-12 added under the root covers rounding in the dot product and unit norms that are
@@ -25,7 +26,7 @@ inline double padded_chord_reach(double cos_support) noexcept {
 void validate_for_search(const ParticleStore& store);
 
 struct WidthClasses {
-  int count = 0;                                  // classes in use; class k holds reach in (R/2^(k+1), R/2^k]
+  int count = 0;                                  // classes in use; class k holds reach in (R/√2^(k+1), R/√2^k]
   std::array<double, max_width_classes> reach{};  // padded largest reach among the class's members
   std::vector<std::uint8_t> class_of;             // per store slot
 };
