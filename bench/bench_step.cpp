@@ -4,9 +4,10 @@
 //
 // Widths: H = sqrt(50/N). With the adaptive rule h² ≈ 1/(C1 ψ) at high density, so a particle
 // sees 8πNψh² ≈ 2NH² ≈ 100 real + ghost sources wherever it sits: the work per particle is fixed
-// and the step should cost O(N). The default pilot (PilotWidths::fixed) runs the pilot density at
+// and the step should cost O(N). PilotWidths::fixed runs the pilot density at
 // the uniform width H, where the nematic peak holds ~20× more sources; PilotWidths::previous
-// reuses the last widths (one pilot pass at ~100 neighbours). Both are measured.
+// reuses the last widths (one pilot pass at ~100 neighbours); PilotWidths::lagged takes the widths
+// from the previous evaluation's ψ (no pilot pass). All three are measured.
 //
 // Counters: particles_per_second and pair_evals_per_second (pairs inside the support of every
 // kernel sum of the step, pilot included, per wall second), pairs_per_particle (main pass only),
@@ -90,6 +91,11 @@ Prepared& prepared(std::size_t n, SearchKind search, PilotWidths pilot) {
   return cache;
 }
 
+// Benchmark argument → pilot: 0 fixed, 1 previous, 2 lagged.
+PilotWidths pilot_of(long arg) {
+  return arg == 0 ? PilotWidths::fixed : arg == 1 ? PilotWidths::previous : PilotWidths::lagged;
+}
+
 struct PairCounts {
   std::uint64_t pilot = 0, main = 0;
 };
@@ -105,11 +111,13 @@ PairCounts count_pairs(const SphSolver& solver) {
   PairCounts c;
   std::visit(
       [&](auto& search) {
-        if (o.pilot == PilotWidths::fixed) s.set_uniform_width(o.H);
-        search.build(s);
-        est.prepare(s);
-        est.density(search, s);
-        c.pilot = est.pair_evaluations();
+        if (o.pilot != PilotWidths::lagged) {  // lagged: the widths come from the last ψ, no pass
+          if (o.pilot == PilotWidths::fixed) s.set_uniform_width(o.H);
+          search.build(s);
+          est.prepare(s);
+          est.density(search, s);
+          c.pilot = est.pair_evaluations();
+        }
         apply_adaptive_widths(rule, s);
         search.build(s);
         est.prepare(s);
@@ -120,12 +128,12 @@ PairCounts count_pairs(const SphSolver& solver) {
   return c;
 }
 
-// args: N, search (0 brute, 1 projection, 2 cells), threads, pilot (0 fixed, 1 previous)
+// args: N, search (0 brute, 1 projection, 2 cells), threads, pilot (0 fixed, 1 previous, 2 lagged)
 void BM_step(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
   const auto search = static_cast<SearchKind>(st.range(1));
   const int threads = static_cast<int>(st.range(2));
-  const auto pilot = st.range(3) == 0 ? PilotWidths::fixed : PilotWidths::previous;
+  const auto pilot = pilot_of(st.range(3));
   omp_set_num_threads(threads);
   Prepared& p = prepared(n, search, pilot);
   const double cpu0 = process_cpu_seconds();
@@ -155,7 +163,7 @@ void BM_step_phases(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
   const auto kind = static_cast<SearchKind>(st.range(1));
   const int threads = static_cast<int>(st.range(2));
-  const auto pilot = st.range(3) == 0 ? PilotWidths::fixed : PilotWidths::previous;
+  const auto pilot = pilot_of(st.range(3));
   omp_set_num_threads(threads);
   Prepared& p = prepared(n, kind, pilot);
   ParticleStore s = p.solver->particles();
@@ -172,10 +180,12 @@ void BM_step_phases(benchmark::State& st) {
         for (auto _ : st) {
           auto t0 = clock::now();
           if (pilot == PilotWidths::fixed) s.set_uniform_width(o.H);
-          search.build(s);
+          if (pilot != PilotWidths::lagged) search.build(s);
           auto t1 = clock::now();
-          est.prepare(s);
-          est.density(search, s);
+          if (pilot != PilotWidths::lagged) {
+            est.prepare(s);
+            est.density(search, s);
+          }
           auto t2 = clock::now();
           apply_adaptive_widths(rule, s);
           auto t3 = clock::now();
@@ -230,9 +240,10 @@ void step_cases(benchmark::internal::Benchmark* b) {
   for (long n : {100L, 1000L, 10000L, 100000L, 1000000L})
     for (long search : {0L, 1L, 2L}) {
       if ((search == 0 && n > 10000L) || (search == 1 && n > 100000L)) continue;
-      for (long pilot : {0L, 1L})
+      for (long pilot : {0L, 1L, 2L})
         for (long threads : {1L, 2L}) {
           if (n == 1000000L && pilot == 0 && threads == 1) continue;
+          if (pilot == 2 && search != 2) continue;  // lagged: the cell list only
           b->Args({n, search, threads, pilot});
         }
     }
@@ -240,7 +251,7 @@ void step_cases(benchmark::internal::Benchmark* b) {
 
 void phase_cases(benchmark::internal::Benchmark* b) {
   for (long n : {10000L, 1000000L})
-    for (long pilot : {0L, 1L}) b->Args({n, 2, 2, pilot});
+    for (long pilot : {0L, 1L, 2L}) b->Args({n, 2, 2, pilot});
 }
 
 }  // namespace

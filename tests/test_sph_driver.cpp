@@ -82,6 +82,22 @@ TEST_CASE("paper Fig. 5: elongation U=7.5 Pe=2 N=289 H=0.6 Dt=0.03 reaches the e
   CHECK(std::abs(steady - exact) < 0.01 * exact);  // the paper's stated accuracy for this case
 }
 
+TEST_CASE("the lagged pilot (no pilot pass) keeps Fig. 5 within 1% of exact with half the pair sums") {
+  // Widths from the previous evaluation's ψ instead of a pilot pass at the current positions:
+  // the particles move dt·|v| ≲ 0.05 rad per step, far less than a width (h ≥ 0.19 here), so the
+  // widths differ from the `previous` pilot's by O(dt) and the steady S by much less than the
+  // paper's 1% (measured 0.079% for both against the exact 0.877625).
+  const double exact = elongation_steady_state(7.5, 2.0).S;
+  SphOptions o = paper_options(289, 0.6, 0.03);
+  o.pilot = PilotWidths::lagged;
+  SphSolver solver({7.5, Flow::elongation(2.0)}, o);
+  solver.on_warning = {};
+  const double steady = mean_after(run_S(solver, 10.0, 0.1), 6.0);
+  MESSAGE("steady S (lagged pilot) = " << steady << ", exact " << exact);
+  CHECK(std::abs(steady - exact) < 0.01 * exact);
+  CHECK(parse_pilot_widths(to_string(PilotWidths::lagged)) == PilotWidths::lagged);  // the CLI name round-trips
+}
+
 TEST_CASE("paper Fig. 4: elongation with N=129 reaches the exact S within 1.5%") {
   const double exact = elongation_steady_state(7.5, 2.0).S;
   const double steady = paper_elongation_steady_S(129);

@@ -17,7 +17,7 @@ const char* kUsage =
     "             [--search cells|projection|brute] [--integrator euler|heun|rk4|adaptive] [--tol 1e-6]\n"
     "             [--dt 0.03] [--t-end 10] [--every 0.1] [--seed 1]\n"
     "             [--init isotropic|fibonacci|nematic-x|nematic-y|nematic-z] [--mean-field kernel|particles]\n"
-    "             [--pilot fixed|previous] [--vtk DIR (SPH particles with psi, h: DIR/particles_NNNN.vtk)]\n"
+    "             [--pilot previous|fixed|lagged] [--vtk DIR (SPH particles with psi, h: DIR/particles_NNNN.vtk)]\n"
     "             [--checkpoint FILE [--checkpoint-every T]] [--restart FILE [--t-end T]]\n"
     "             [--L 24] [--perturb EPS] [--threads N] [--out run.csv] [--summary run.json] [--quiet]\n"
     "  kinsph exact --U 7.5 --Pe 2 [--profile psi.csv] [--points 361]\n"

@@ -63,7 +63,7 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
     s.dt = o.real("dt", 0.03, 0.0, 1e6, true, false, "a finite number in (0, 1e6]");
     s.tol = o.real("tol", 1e-6, 0.0, 1.0, true, false, "a number in (0, 1]");
     s.mean_field = parse_mean_field(o.choice("mean-field", "kernel", {"kernel", "particles"}));
-    s.pilot = parse_pilot_widths(o.choice("pilot", "previous", {"previous", "fixed"}));
+    s.pilot = parse_pilot_widths(o.choice("pilot", "previous", {"previous", "fixed", "lagged"}));
     s.seed = seed;
     s.init = init;
     return std::make_unique<SphSolver>(model, s);

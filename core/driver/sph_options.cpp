@@ -29,10 +29,18 @@ const char* to_string(MeanFieldSource source) {
 PilotWidths parse_pilot_widths(std::string_view name) {
   if (name == "fixed") return PilotWidths::fixed;
   if (name == "previous") return PilotWidths::previous;
-  throw_invalid("pilot", std::string(name), "one of fixed, previous");
+  if (name == "lagged") return PilotWidths::lagged;
+  throw_invalid("pilot", std::string(name), "one of fixed, previous, lagged");
 }
 
-const char* to_string(PilotWidths pilot) { return pilot == PilotWidths::fixed ? "fixed" : "previous"; }
+const char* to_string(PilotWidths pilot) {
+  switch (pilot) {
+    case PilotWidths::fixed: return "fixed";
+    case PilotWidths::previous: return "previous";
+    case PilotWidths::lagged: return "lagged";
+  }
+  return "previous";
+}
 
 void SphOptions::validate() const {
   constexpr double h_max = std::numbers::pi / 4;

@@ -13,8 +13,10 @@ enum class WidthMode { adaptive, fixed };
 /// Where the Maier–Saupe mean field S comes from: the kernel moments of Eq. 10 (the paper) or
 /// the raw particle moments (1/N) Σ u u.
 enum class MeanFieldSource { kernel_moments, particle_moments };
-/// Widths of the pilot density of the adaptive rule (see SphSolver::evaluate_rates).
-enum class PilotWidths { fixed, previous };
+/// Pilot density of the adaptive rule (see SphSolver::evaluate_rates): a pass at the uniform H
+/// (`fixed`) or at the previous widths (`previous`), both at the current positions, or no pass
+/// at all — the density of the previous evaluation (`lagged`).
+enum class PilotWidths { fixed, previous, lagged };
 
 WidthMode parse_width_mode(std::string_view name);          // InvalidArgument("width")
 const char* to_string(WidthMode mode);

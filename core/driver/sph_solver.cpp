@@ -90,10 +90,15 @@ void SphSolver::evaluate_rates(double t) {
           // lags the state by one evaluation, so every integrator is first order in that lag.
           // `fixed`: the width H at the current positions; the right-hand side is then a
           // function of the positions alone and Heun/RK4/BS3 keep their orders.
-          if (options_.pilot == PilotWidths::fixed) store_.set_uniform_width(options_.H);
-          search.build(store_);
-          estimator_.prepare(store_);
-          estimator_.density(search, store_);
+          // `lagged`: no pilot pass — the widths come from the density of the previous
+          // evaluation (at the positions of then, one stage or step ago), which halves the pair
+          // evaluations of a step. Same first-order lag as `previous`, a step's motion further.
+          if (options_.pilot != PilotWidths::lagged) {
+            if (options_.pilot == PilotWidths::fixed) store_.set_uniform_width(options_.H);
+            search.build(store_);
+            estimator_.prepare(store_);
+            estimator_.density(search, store_);
+          }
           apply_adaptive_widths(*width_rule_, store_);
         }
         search.build(store_);
