@@ -11,7 +11,10 @@ namespace {
 template <class T>
 void permute(AlignedVector<T>& a, std::span<const std::uint32_t> order, AlignedVector<T>& scratch) {
   scratch.resize(a.size());
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = a[order[k]];
+  const auto n = static_cast<std::ptrdiff_t>(order.size());
+  // A gather: every slot written once, so threads cannot change the result.
+#pragma omp parallel for schedule(static) if (n >= 4096)
+  for (std::ptrdiff_t k = 0; k < n; ++k) scratch[k] = a[order[k]];
   a.swap(scratch);
 }
 }  // namespace

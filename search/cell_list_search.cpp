@@ -31,7 +31,12 @@ void CellListSearch::build(ParticleStore& store) {
   // Folded frame coordinates: the representative of {u_j, −u_j} with a non-negative third one.
   std::vector<std::array<double, 3>>& p = folded_;
   p.resize(n);
-  for (std::size_t j = 0; j < n; ++j) {
+  // The per-particle loops of a build are independent writes (threads cannot change the result);
+  // only the count, scan and permutation below stay serial, to keep the sort stable.
+  const auto count = static_cast<std::ptrdiff_t>(n);
+  constexpr std::ptrdiff_t parallel_from = 4096;
+#pragma omp parallel for schedule(static) if (count >= parallel_from)
+  for (std::ptrdiff_t j = 0; j < count; ++j) {
     const Eigen::Vector3d q = frame * Eigen::Vector3d(store.x[j], store.y[j], store.z[j]);
     const double s = q[2] < 0.0 ? -1.0 : 1.0;
     p[j] = {s * q[0], s * q[1], s * q[2]};
@@ -79,7 +84,8 @@ void CellListSearch::build(ParticleStore& store) {
   std::vector<std::size_t>& key = key_;
   key.resize(n);
   cell_start_.assign(total_cells + 1, 0);
-  for (std::size_t j = 0; j < n; ++j) {
+#pragma omp parallel for schedule(static) if (count >= parallel_from)
+  for (std::ptrdiff_t j = 0; j < count; ++j) {
     const Grid& g = grid_[wc.class_of[j]];
     const int c0 = cell_coord(p[j][0], g.lo[0], g.inv_edge, g.n[0]);
     const int c1 = cell_coord(p[j][1], g.lo[1], g.inv_edge, g.n[1]);
@@ -88,8 +94,8 @@ void CellListSearch::build(ParticleStore& store) {
              (static_cast<std::size_t>(c2) * static_cast<std::size_t>(g.n[1]) + static_cast<std::size_t>(c1)) *
                  static_cast<std::size_t>(g.n[0]) +
              static_cast<std::size_t>(c0);
-    ++cell_start_[key[j] + 1];
   }
+  for (std::size_t j = 0; j < n; ++j) ++cell_start_[key[j] + 1];
   for (std::size_t c = 0; c < total_cells; ++c) cell_start_[c + 1] += cell_start_[c];
   // Permute with the cell starts themselves as insertion cursors (each ends at the next cell's
   // start), then shift them back by one cell: no second per-cell array (4 B per cell, up to

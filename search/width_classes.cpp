@@ -21,18 +21,23 @@ void classify_widths(const ParticleStore& store, WidthClasses& wc) {
   wc.reach.fill(0.0);
   wc.class_of.resize(n);
   if (n == 0) return;
-  double widest = 0.0;
-  for (std::size_t j = 0; j < n; ++j) widest = std::max(widest, padded_chord_reach(store.cos_support[j]));
-  for (std::size_t j = 0; j < n; ++j) {
+  const auto count = static_cast<std::ptrdiff_t>(n);
+  double widest = 0.0;  // a max: the same for any thread count
+#pragma omp parallel for schedule(static) reduction(max : widest) if (count >= 4096)
+  for (std::ptrdiff_t j = 0; j < count; ++j) widest = std::max(widest, padded_chord_reach(store.cos_support[j]));
+#pragma omp parallel for schedule(static) if (count >= 4096)
+  for (std::ptrdiff_t j = 0; j < count; ++j) {
     const double r = padded_chord_reach(store.cos_support[j]);
     // frexp gives (widest/r)² = m·2^e with m in [0.5, 1): floor(log2((widest/r)²)) = e − 1,
     // identically on every machine (no log2 rounding at class boundaries).
     int e = 0;
     const double ratio = widest / r;
     std::frexp(ratio * ratio, &e);
-    const int k = std::clamp(e - 1, 0, max_width_classes - 1);
-    wc.class_of[j] = static_cast<std::uint8_t>(k);
-    wc.reach[k] = std::max(wc.reach[k], r);
+    wc.class_of[j] = static_cast<std::uint8_t>(std::clamp(e - 1, 0, max_width_classes - 1));
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    const int k = wc.class_of[j];
+    wc.reach[k] = std::max(wc.reach[k], padded_chord_reach(store.cos_support[j]));
     wc.count = std::max(wc.count, k + 1);
   }
 }
