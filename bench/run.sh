@@ -71,7 +71,7 @@ for (search, threads, pilot), pts in sorted(rows.items()):
         continue
     wall = slope([(math.log(n), math.log(t)) for n, t, _ in pts])
     cpu = slope([(math.log(n), math.log(c)) for n, _, c in pts])
-    print(f"{names[search]:10s} threads={threads} pilot={'fixed' if pilot == 0 else 'previous'}: "
+    print(f"{names[search]:10s} threads={threads} pilot={('fixed', 'previous', 'lagged')[pilot]}: "
           f"slope wall {wall:.3f}, process CPU {cpu:.3f} over N = {min(p[0] for p in pts)}..{max(p[0] for p in pts)}")
 PY
 fi
@@ -85,7 +85,8 @@ if [[ "${SKIP_TTA:-0}" != 1 ]]; then
   OMP_WAIT_POLICY=${TTA_OMP_WAIT_POLICY:-passive} "$build/bench/time_to_accuracy/time_to_accuracy" \
     --out "$tta" --threads 2 \
     ${TTA_GRID:---sph-N 300,1000,3000 --sph-neighbours 30,100 --sph-integrators euler,heun \
-      --sph-dt-fraction 0.5 --sph-init fibonacci --bd-N 1000,10000,100000,1000000 --bd-dt 0.02,0.005} \
+      --sph-dt-fraction 0.5 --sph-init fibonacci --sph-pilot previous,lagged \
+      --bd-N 1000,10000,100000,1000000 --bd-dt 0.02,0.005} \
     | tee "$tta/table.md"
   for c in elongation shear; do
     cp "$tta/runs_$c.csv" "$figures/pareto_runs_$c.csv"

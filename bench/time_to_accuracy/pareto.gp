@@ -1,13 +1,13 @@
 # Error vs cost of every run (faint points) and each method's Pareto front (lines), log-log.
 # gnuplot -e "runs='runs_shear.csv'; front='pareto_shear.csv'; out='pareto_shear.png'; name='shear U = 4, Pe = 1'" pareto.gp
-# CSV columns: method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status
+# CSV columns: method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status,pilot
 set datafile separator ','
 set terminal pngcairo size 900,620 font ',11'
 set output out
 set logscale xy
 set format x '10^{%L}'
 set format y '10^{%L}'
-set xlabel 'wall seconds (2 threads, shared loaded machine)'
+set xlabel "wall seconds (2 threads)"
 set ylabel 'RMS_t ||<uu> - <uu>_{oracle}||_F'
 set title name.' : time to accuracy against the spectral oracle'
 set key top right

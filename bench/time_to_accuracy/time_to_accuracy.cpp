@@ -14,7 +14,7 @@
 // Usage: time_to_accuracy [--case elongation|shear|all] [--out DIR] [--threads 2]
 //          [--sph-N 300,1000] [--sph-neighbours 30,60] [--sph-dt-fraction 0.5,0.2] [--sph-tol 1e-3,1e-4]
 //          [--sph-integrators euler,heun,rk4,adaptive]
-//          [--sph-init fibonacci,isotropic] [--bd-N 1000,10000] [--bd-dt 0.01,0.003] [--levels 1e-2,3e-3,1e-3]
+//          [--sph-init fibonacci,isotropic] [--sph-pilot previous,lagged] [--bd-N 1000,10000] [--bd-dt 0.01,0.003] [--levels 1e-2,3e-3,1e-3]
 // H of an SPH run is chosen from its neighbour count: a particle sees ≈ 2 N H² real + ghost sources.
 // Fixed-step SPH runs take dt = fraction × SphSolver::stable_step() of the start; in the CSV an
 // adaptive run's dt column holds −tol.
@@ -89,7 +89,7 @@ std::vector<Eigen::Matrix3d> trajectory(const std::function<std::unique_ptr<Solv
 }
 
 struct Run {
-  std::string method, integrator = "-", init;
+  std::string method, integrator = "-", init, pilot = "-";
   std::size_t N = 0;
   double H = 0, neighbours = 0, dt = 0;
   double wall = 0, cpu = 0, error = NAN;
@@ -137,10 +137,10 @@ std::vector<Run> pareto_front(const std::vector<Run>& runs, const std::string& m
 void write_runs(const std::string& path, const std::vector<Run>& runs) {
   std::ofstream out(path);
   out.precision(8);
-  out << "method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status\n";
+  out << "method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status,pilot\n";
   for (const auto& r : runs)
     out << r.method << ',' << r.N << ',' << r.H << ',' << r.neighbours << ',' << r.dt << ',' << r.integrator << ','
-        << r.init << ',' << r.wall << ',' << r.cpu << ',' << r.error << ',' << r.status << '\n';
+        << r.init << ',' << r.wall << ',' << r.cpu << ',' << r.error << ',' << r.status << ',' << r.pilot << '\n';
 }
 
 struct Grid {
@@ -148,7 +148,7 @@ struct Grid {
   // Fixed-step integrators: dt = fraction × the driver's stable-step estimate at t = 0 (the
   // Brownian term is stiff, limit ∝ h_min²); adaptive: its tolerances.
   std::vector<double> sph_dt_fraction{0.5, 0.2}, sph_tol{1e-3, 1e-4};
-  std::vector<std::string> sph_integrators{"euler", "heun"}, sph_init{"fibonacci"};
+  std::vector<std::string> sph_integrators{"euler", "heun"}, sph_init{"fibonacci"}, sph_pilot{"previous"};
   std::vector<double> bd_N{1000, 10000, 100000}, bd_dt{0.01, 0.003};
   std::vector<double> levels{1e-2, 3e-3, 1e-3};
 };
@@ -165,7 +165,8 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
     for (const double nb : g.sph_neighbours)
       for (const auto& integrator : g.sph_integrators)
         for (const double knob : integrator == "adaptive" ? g.sph_tol : g.sph_dt_fraction)
-          for (const auto& init : g.sph_init) {
+          for (const auto& init : g.sph_init)
+          for (const auto& pilot : g.sph_pilot) {
             Run r;
             r.method = "sph";
             r.N = static_cast<std::size_t>(Nd);
@@ -178,6 +179,8 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
             o.H = r.H;
             o.integrator = parse_integrator_kind(integrator);
             o.init = init;
+            o.pilot = parse_pilot_widths(pilot);
+            r.pilot = pilot;
             if (o.integrator == IntegratorKind::adaptive) {
               o.tol = knob;
               o.dt = 1e-3;  // first trial step only
@@ -231,8 +234,8 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
       if (best[m]) {
         std::snprintf(cell[m][0], sizeof cell[m][0], "%.3g (%.3g)", best[m]->wall, best[m]->cpu);
         if (m == 0)
-          std::snprintf(cell[m][1], sizeof cell[m][1], "N=%zu H=%.3g dt=%g %s", best[m]->N, best[m]->H, best[m]->dt,
-                        best[m]->integrator.c_str());
+          std::snprintf(cell[m][1], sizeof cell[m][1], "N=%zu H=%.3g dt=%g %s, pilot %s", best[m]->N, best[m]->H,
+                        best[m]->dt, best[m]->integrator.c_str(), best[m]->pilot.c_str());
         else
           std::snprintf(cell[m][1], sizeof cell[m][1], "N=%zu dt=%g", best[m]->N, best[m]->dt);
       } else {
@@ -267,6 +270,7 @@ int main(int argc, char** argv) {
       else if (a == "--sph-tol") g.sph_tol = numbers(v);
       else if (a == "--sph-integrators") g.sph_integrators = split(v);
       else if (a == "--sph-init") g.sph_init = split(v);
+      else if (a == "--sph-pilot") g.sph_pilot = split(v);
       else if (a == "--bd-N") g.bd_N = numbers(v);
       else if (a == "--bd-dt") g.bd_dt = numbers(v);
       else if (a == "--levels") g.levels = numbers(v);
