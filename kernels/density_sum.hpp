@@ -105,7 +105,7 @@ pair_sums::Sums query_sum(const Search& search, pair_sums::RangeFunction sum_ran
     }
     ranges[count++] = {b, e};
   });
-  sum_range(src, ranges, count, ux, uy, uz, s);
+  if (count > 0) sum_range(src, ranges, count, ux, uy, uz, s);  // no ranges: nothing to add
   return s;
 }
 }  // namespace density_detail
