@@ -7,7 +7,7 @@
 //    hemisphere of the particle director; a bipolar (nematic) cluster becomes one cluster.
 //  * Frame: coordinates are taken in a frame whose third axis is that director, so a cluster at
 //    any orientation sits in a small axis-aligned box.
-//  * Width classes (powers of two of the chord reach, search/width_classes.hpp): one grid per
+//  * Width classes (powers of √2 of the chord reach, search/width_classes.hpp): one grid per
 //    class with cell edge ≥ half that class's largest chord reach, so a query visits at most
 //    5×5×5 cells per class and side, and a few h = π/4 particles do not coarsen the grid of the rest.
 //  * Each grid covers only the bounding box of its class's folded positions, with at most
