@@ -123,16 +123,18 @@ struct Accumulators {
 
 /// Append the slots j + l of the lanes l set in `keep` to idx[count...] (branch-free; may write
 /// up to `lanes` entries past the new count, which the buffers leave room for).
-[[gnu::always_inline]] inline void compact(Mask keep, std::size_t j, std::int64_t* idx, std::size_t& count) noexcept {
 #if KINSPH_PAIR_LANES == 8
-  const __mmask8 bits = _mm512_movepi64_mask(reinterpret_cast<__m512i>(keep));
+// AVX-512 takes the mask register itself (its support test compares straight into one).
+[[gnu::always_inline]] inline void compact(__mmask8 keep, std::size_t j, std::int64_t* idx, std::size_t& count) noexcept {
   const __m512i slots = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(j)),
                                          _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0));
   // Compress in a register, then a plain store: the memory form of vpcompressq is microcoded
   // and slow on AMD Zen 4/5.
-  _mm512_storeu_si512(idx + count, _mm512_maskz_compress_epi64(bits, slots));
-  count += static_cast<std::size_t>(__builtin_popcount(bits));
+  _mm512_storeu_si512(idx + count, _mm512_maskz_compress_epi64(keep, slots));
+  count += static_cast<std::size_t>(__builtin_popcount(keep));
+}
 #else
+[[gnu::always_inline]] inline void compact(Mask keep, std::size_t j, std::int64_t* idx, std::size_t& count) noexcept {
 #if KINSPH_PAIR_LANES == 4
   const unsigned bits = static_cast<unsigned>(_mm256_movemask_pd(reinterpret_cast<__m256d>(keep)));
 #else
@@ -142,8 +144,8 @@ struct Accumulators {
     idx[count] = static_cast<std::int64_t>(j + l);
     count += (bits >> l) & 1u;
   }
-#endif
 }
+#endif
 
 /// The full kernel evaluation for one vector of kept pairs (contiguous, gathered buffers).
 /// Padding lanes carry weight 0 and add nothing.
@@ -164,9 +166,8 @@ template <class Shape, bool Gradient>
     // The division by sin θ is issued here, beside the asin, so that its latency overlaps the
     // polynomial's rather than adding to the chain (the loop is latency-bound).
     Vec grad_scale{};
-    Mask apart{};
     if constexpr (Gradient) {
-      apart = c2 > 0.0;
+      const Mask apart = c2 > 0.0;
       const Vec sin_theta = select(apart, c * cos_half, splat(1.0));
       grad_scale = select(apart, load(weight) * load(inv_scale) / sin_theta, Vec{});
     }
@@ -200,15 +201,20 @@ template <class Shape, bool Gradient>
 // sums its lanes once. The order of the pairs is fixed by the ranges, not by the thread.
 inline constexpr std::size_t batch = 512;
 
-/// The kept pairs of a query awaiting pass 2, as contiguous source arrays (room for `batch` plus
-/// two vectors, since an append may write a whole vector past the count).
+/// The kept pairs of a query awaiting pass 2: their slots, and the gathered source arrays. Room
+/// for `batch` plus five vectors: up to four appends between flush tests once the count is just
+/// under `batch`, each of which may write a whole vector past it (and the zero padding after the
+/// last partial vector).
 struct KeptBuffer {
   static constexpr std::size_t capacity = batch + 5 * lanes;
   alignas(64) std::int64_t idx[capacity];
   alignas(64) double x[capacity], y[capacity], z[capacity], inv[capacity], w[capacity];
   std::size_t count = 0;
 
-  [[gnu::always_inline]] void append(Mask keep, std::size_t j) noexcept { compact(keep, j, idx, count); }
+  template <class Keep>
+  [[gnu::always_inline]] void append(Keep keep, std::size_t j) noexcept {
+    compact(keep, j, idx, count);
+  }
   /// Gathers the sources of idx[from, to) into the arrays.
   void gather(const Sources& src, std::size_t from, std::size_t to) noexcept {
     for (std::size_t k = from; k < to; ++k) {
@@ -247,7 +253,6 @@ void accumulate(const Sources& src, const SlotRange* ranges, std::size_t range_c
   // separate remainder branch: ranges are short, and their branches are what mispredicts.
   const __m512d qx = _mm512_set1_pd(ux), qy = _mm512_set1_pd(uy), qz = _mm512_set1_pd(uz);
   const __m512d two = _mm512_set1_pd(2.0);
-  const __m512i iota = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
   for (std::size_t r = 0; r < range_count; ++r) {
     const std::size_t end = ranges[r].end;
     auto test = [&](std::size_t j, __mmask8 live) {
@@ -255,10 +260,7 @@ void accumulate(const Sources& src, const SlotRange* ranges, std::size_t range_c
           qz, _mm512_maskz_loadu_pd(live, src.z + j),
           _mm512_fmadd_pd(qy, _mm512_maskz_loadu_pd(live, src.y + j), _mm512_mul_pd(qx, _mm512_maskz_loadu_pd(live, src.x + j))));
       const __m512d cs = _mm512_mask_loadu_pd(two, live, src.cos_support + j);
-      const __mmask8 bits = _mm512_cmp_pd_mask(_mm512_abs_pd(d), cs, _CMP_GT_OQ);
-      const __m512i slots = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(j)), iota);
-      _mm512_storeu_si512(buf.idx + buf.count, _mm512_maskz_compress_epi64(bits, slots));
-      buf.count += static_cast<std::size_t>(__builtin_popcount(bits));
+      buf.append(_mm512_cmp_pd_mask(_mm512_abs_pd(d), cs, _CMP_GT_OQ), j);
     };
     std::size_t j = ranges[r].begin;
     for (; j + 4 * lanes <= end; j += 4 * lanes) {  // four vectors per flush test
