@@ -35,11 +35,18 @@ void classify_widths(const ParticleStore& store, WidthClasses& wc) {
     std::frexp(ratio * ratio, &e);
     wc.class_of[j] = static_cast<std::uint8_t>(std::clamp(e - 1, 0, max_width_classes - 1));
   }
+  // A class's reach is its member with the smallest cos(2h): padded_chord_reach is monotone
+  // (correctly rounded operations keep the order), so this is exactly the largest member reach
+  // without a third square root per particle.
+  std::array<double, max_width_classes> min_cos;
+  min_cos.fill(2.0);
   for (std::size_t j = 0; j < n; ++j) {
     const int k = wc.class_of[j];
-    wc.reach[k] = std::max(wc.reach[k], padded_chord_reach(store.cos_support[j]));
+    min_cos[k] = std::min(min_cos[k], store.cos_support[j]);
     wc.count = std::max(wc.count, k + 1);
   }
+  for (int k = 0; k < wc.count; ++k)
+    if (min_cos[k] <= 1.0) wc.reach[k] = padded_chord_reach(min_cos[k]);
 }
 
 }  // namespace kinsph::search_detail
