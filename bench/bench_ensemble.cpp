@@ -37,11 +37,21 @@ Ensemble make_ensemble(std::size_t M, std::size_t N) {
   return e;
 }
 
+// The arguments both benchmarks take — M points, N particles each, threads — applied.
+struct EnsembleCase {
+  std::size_t M, N;
+  int threads;
+};
+
+EnsembleCase ensemble_case(const benchmark::State& state) {
+  const EnsembleCase c{static_cast<std::size_t>(state.range(0)), static_cast<std::size_t>(state.range(1)),
+                       static_cast<int>(state.range(2))};
+  omp_set_num_threads(c.threads);
+  return c;
+}
+
 void BM_ensemble(benchmark::State& state) {
-  const auto M = static_cast<std::size_t>(state.range(0));
-  const auto N = static_cast<std::size_t>(state.range(1));
-  const int threads = static_cast<int>(state.range(2));
-  omp_set_num_threads(threads);
+  const auto [M, N, threads] = ensemble_case(state);
   Ensemble e = make_ensemble(M, N);
   std::uint64_t steps = 0;
   for (auto _ : state) {
@@ -57,10 +67,7 @@ void BM_ensemble(benchmark::State& state) {
 
 // The same points, one after another, each using all threads inside its own loops.
 void BM_points_in_sequence(benchmark::State& state) {
-  const auto M = static_cast<std::size_t>(state.range(0));
-  const auto N = static_cast<std::size_t>(state.range(1));
-  const int threads = static_cast<int>(state.range(2));
-  omp_set_num_threads(threads);
+  const auto [M, N, threads] = ensemble_case(state);
   Ensemble e = make_ensemble(M, N);
   std::uint64_t steps = 0;
   double t = e.time();

@@ -128,14 +128,27 @@ PairCounts count_pairs(const SphSolver& solver) {
   return c;
 }
 
-// args: N, search (0 brute, 1 projection, 2 cells), threads, pilot (0 fixed, 1 previous, 2 lagged)
-void BM_step(benchmark::State& st) {
+// The arguments both step benchmarks take — N, search (0 brute, 1 projection, 2 cells), threads,
+// pilot (0 fixed, 1 previous, 2 lagged) — with the thread count applied and the state prepared.
+struct StepCase {
+  std::size_t n;
+  SearchKind search;
+  int threads;
+  PilotWidths pilot;
+  Prepared& p;
+};
+
+StepCase step_case(const benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
   const auto search = static_cast<SearchKind>(st.range(1));
   const int threads = static_cast<int>(st.range(2));
   const auto pilot = pilot_of(st.range(3));
   omp_set_num_threads(threads);
-  Prepared& p = prepared(n, search, pilot);
+  return {n, search, threads, pilot, prepared(n, search, pilot)};
+}
+
+void BM_step(benchmark::State& st) {
+  const auto [n, search, threads, pilot, p] = step_case(st);
   const double cpu0 = process_cpu_seconds();
   const auto wall0 = std::chrono::steady_clock::now();
   for (auto _ : st) {
@@ -158,14 +171,9 @@ void BM_step(benchmark::State& st) {
 }
 
 // One Euler evaluation and update split into phases, on a copy of the prepared state.
-// args: N, search, threads, pilot
+// args: those of step_case
 void BM_step_phases(benchmark::State& st) {
-  const auto n = static_cast<std::size_t>(st.range(0));
-  const auto kind = static_cast<SearchKind>(st.range(1));
-  const int threads = static_cast<int>(st.range(2));
-  const auto pilot = pilot_of(st.range(3));
-  omp_set_num_threads(threads);
-  Prepared& p = prepared(n, kind, pilot);
+  const auto [n, kind, threads, pilot, p] = step_case(st);
   ParticleStore s = p.solver->particles();
   const SphOptions& o = p.solver->options();
   const DoiModel& model = p.solver->model();
