@@ -10,16 +10,19 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <sstream>
 
 #include "core/couette/couette_solver.hpp"
 #include "core/couette/ensemble_microstructure.hpp"
 #include "core/driver/sph_solver.hpp"
 #include "core/errors.hpp"
 #include "tools/commands.hpp"
+#include "tools/plot_gnuplot.hpp"
 #include "tools/run_output.hpp"
 #include "tools/solver_factory.hpp"
 
@@ -34,9 +37,11 @@ struct Profiles {
 
 void write_gnuplot_png(const std::string& png, const std::vector<double>& y_faces, const std::vector<double>& y_cells,
                        const Profiles& p, const std::string& title) {
-  const std::string script = png + ".gp";
-  std::ofstream gp(script);
-  if (!gp) throw UsageError{"option --png: cannot write '" + script + "'"};
+  // Script next to the picture, run there by the plots' shared renderer.
+  const std::size_t slash = png.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : png.substr(0, slash);
+  const std::string name = slash == std::string::npos ? png : png.substr(slash + 1);
+  std::ostringstream gp;
   gp.precision(10);
   // Inline data blocks: the script alone reproduces the picture.
   gp << "$V << EOD\n";
@@ -50,7 +55,7 @@ void write_gnuplot_png(const std::string& png, const std::vector<double>& y_face
     gp << "\n\n";
   }
   gp << "EOD\n";
-  gp << "set terminal pngcairo size 1200,520 font ',11'\nset output '" << png << "'\n";
+  gp << "set terminal pngcairo size 1200,520 font ',11'\nset output " << gnuplot_quote(name) << "\n";
   gp << "set multiplot layout 1,2 title \"" << title << "\"\n";
   gp << "set key outside right title 't'\nset grid\nunset colorbox\n";
   gp << "array T[" << p.t.size() << "]\n";
@@ -65,10 +70,11 @@ void write_gnuplot_png(const std::string& png, const std::vector<double>& y_face
   gp << "plot for [k=" << first_stress << ":" << p.t.size() - 1 << "] $S index k using 2:1 with linespoints pt 7 ps 0.5 lc palette frac "
      << "(k/" << std::max<std::size_t>(1, p.t.size() - 1) << ".0) title sprintf('%g', T[k+1])\n";
   gp << "unset multiplot\n";
-  gp.close();
-  const std::string cmd = "gnuplot '" + script + "' 2>&1";
-  if (std::system(cmd.c_str()) != 0)
-    std::cerr << "kinsph: warning: gnuplot failed or is missing; the plot script is " << script << '\n';
+  const std::string script = png + ".gp";
+  std::string error;
+  if (render_with_gnuplot(dir, name + ".gp", gp.str(), error)) return;
+  if (!std::filesystem::exists(script)) throw UsageError{"option --png: cannot write '" + script + "'"};
+  std::cerr << "kinsph: warning: gnuplot failed or is missing; the plot script is " << script << '\n';
 }
 
 }  // namespace
