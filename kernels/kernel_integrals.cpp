@@ -220,7 +220,22 @@ KernelMoments polar_moments(KernelKind kind, double h) {
   return m;
 }
 
+SecondMoments polar_second_moments(KernelKind kind, double h) {
+  static constexpr std::array<SineWeight, 3> weights{weight_one, weight_cos2, weight_sin2};
+  const std::array<double, 3> v = polar_integrals(kind, weights, h);
+  return {v[1] / v[0], 0.5 * v[2] / v[0]};
+}
+
 }  // namespace
+
+SecondMoments kernel_second_moments(KernelKind kind, double h) {
+  check_width(h);
+  if (kind == KernelKind::wendland) {
+    const KernelMoments m = wendland_moments(h);
+    return {m.alpha, m.beta};
+  }
+  return polar_second_moments(kind, h);
+}
 
 KernelMoments kernel_moments(KernelKind kind, double h) {
   check_width(h);
@@ -236,8 +251,8 @@ double kernel_normalisation(KernelKind kind, double h) {
   return two_pi * polar_integrals(kind, std::array<SineWeight, 1>{weight_one}, h)[0];
 }
 
-double kernel_second_moment(KernelKind kind, double h) { return kernel_moments(kind, h).alpha; }
-double kernel_transverse_second_moment(KernelKind kind, double h) { return kernel_moments(kind, h).beta; }
+double kernel_second_moment(KernelKind kind, double h) { return kernel_second_moments(kind, h).alpha; }
+double kernel_transverse_second_moment(KernelKind kind, double h) { return kernel_second_moments(kind, h).beta; }
 double kernel_fourth_moment(KernelKind kind, double h) { return kernel_moments(kind, h).mu4; }
 AxisymmetricFourthMoment kernel_fourth_moment_coefficients(KernelKind kind, double h) {
   return kernel_moments(kind, h).fourth;

@@ -41,6 +41,13 @@ struct AxisymmetricFourthMoment {
 };
 AxisymmetricFourthMoment kernel_fourth_moment_coefficients(KernelKind kind, double h);
 
+/// α and β alone: what ⟨uu⟩ needs, from 3 of the 7 integrals (the sin 5θ terms of the fourth
+/// moments are what make kernel_moments' power series long), so ~3× cheaper.
+struct SecondMoments {
+  double alpha, beta;
+};
+SecondMoments kernel_second_moments(KernelKind kind, double h);
+
 /// Everything above from one evaluation (the integrals share their work).
 struct KernelMoments {
   double normalisation;  // A(h)

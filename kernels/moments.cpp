@@ -12,7 +12,9 @@ namespace kinsph {
 
 namespace {
 
-constexpr std::size_t block_size = 4096;
+// Fixed blocks make the sum independent of the thread count; 512 keeps two threads balanced
+// at N = 10⁴ (4096 gave one thread 8192 particles and the other 1808).
+constexpr std::size_t block_size = 512;
 
 // Symmetric tensors stored by their distinct entries: 6 of rank 2, 15 of rank 4.
 constexpr int pair_count = 6;
@@ -131,9 +133,10 @@ struct CachedMoments {
 }  // namespace
 
 Eigen::Matrix3d second_moment_estimate(const ParticleStore& store, KernelKind kind) {
-  CachedMoments cache{kind};
-  const Sums s = reduce<false>(store, [cache](double h, double& w0, double& w2, double& w4) mutable {
-    const KernelMoments& m = cache.at(h);
+  double last_h = -1.0;
+  SecondMoments m{};
+  const Sums s = reduce<false>(store, [=](double h, double& w0, double& w2, double& w4) mutable {
+    if (h != last_h) m = kernel_second_moments(kind, h), last_h = h;
     w0 = m.beta;
     w2 = m.alpha - m.beta;
     w4 = 0.0;

@@ -171,6 +171,11 @@ TEST_CASE("integral of W dA is 1 and the moments match quadrature, on both sides
       CHECK(relative(f.b, ref.b) <= 1e-12);
       CHECK(relative(f.c, ref.c) <= 1e-12);
       CHECK(m.alpha + 2 * m.beta == doctest::Approx(1.0).epsilon(1e-15));
+      // The α, β-only path (3 of the 7 integrals) against the full evaluation: same sums,
+      // truncated independently, so equal to the series' 1e-18 stopping rule plus rounding.
+      const SecondMoments sm = kernel_second_moments(kind, h);
+      CHECK(relative(sm.alpha, m.alpha) <= 1e-14);
+      CHECK(relative(sm.beta, m.beta) <= 1e-14);
     }
   }
 }
