@@ -228,32 +228,45 @@ void SphSolver::check_state(double dt) const {
   // A step that moves a particle by more than a quarter circle resolves nothing: the kernel
   // estimate (support 2h ≤ π/2) cannot follow it. Normalisation would keep such a state finite
   // and on the sphere, so the guard looks at the first-stage displacement dt·|u̇| as well.
-  for (std::size_t p = 0; p < n; ++p) {
+  // Both scans run threaded and report the lowest offending index, so the message does not
+  // depend on the thread count.
+  const auto count = static_cast<std::ptrdiff_t>(n);
+  std::ptrdiff_t fast = count, broken = count;
+#pragma omp parallel for schedule(static) reduction(min : fast)
+  for (std::ptrdiff_t p = 0; p < count; ++p) {
     const double v2 = kx_[0][p] * kx_[0][p] + ky_[0][p] * ky_[0][p] + kz_[0][p] * kz_[0][p];
-    if (!(dt * std::sqrt(v2) <= std::numbers::pi / 2)) {
-      std::ostringstream os;
-      os.precision(6);
-      os << "SPH run diverged at step " << steps_ + 1 << " (t = " << t_ << ", dt = " << dt << "): particle " << p
-         << " would move by dt*|du/dt| = " << dt * std::sqrt(v2)
-         << " rad in one step (more than pi/2); likely cause: dt too large for the flow or Brownian rates (estimated "
-            "stable step "
-         << stable_step() << "). The last good state is kept.";
-      throw RuntimeFailure(os.str());
-    }
+    if (!(dt * std::sqrt(v2) <= std::numbers::pi / 2)) fast = std::min(fast, p);
   }
-  for (std::size_t k = 0; k < n; ++k) {
+#pragma omp parallel for schedule(static) reduction(min : broken)
+  for (std::ptrdiff_t k = 0; k < count; ++k) {
     const double r2 = store_.x[k] * store_.x[k] + store_.y[k] * store_.y[k] + store_.z[k] * store_.z[k];
     const bool bad_position = !std::isfinite(r2) || std::abs(r2 - 1.0) > 1e-10;
     const bool bad_density = !(store_.psi[k] > 0.0) || !std::isfinite(store_.psi[k]);
-    if (bad_position || bad_density) {
-      std::ostringstream os;
-      os.precision(6);
-      os << "SPH run diverged at step " << steps_ + 1 << " (t = " << t_ << ", dt = " << dt << "): particle "
-         << store_.id[k] << " has " << (bad_position ? "a non-finite or off-sphere position" : "density psi <= 0")
-         << "; likely cause: dt too large for the Brownian/flow rates (estimated stable step " << stable_step()
-         << "). The last good state is kept.";
-      throw RuntimeFailure(os.str());
-    }
+    if (bad_position || bad_density) broken = std::min(broken, k);
+  }
+  if (fast < count) {
+    const auto p = static_cast<std::size_t>(fast);
+    const double v2 = kx_[0][p] * kx_[0][p] + ky_[0][p] * ky_[0][p] + kz_[0][p] * kz_[0][p];
+    std::ostringstream os;
+    os.precision(6);
+    os << "SPH run diverged at step " << steps_ + 1 << " (t = " << t_ << ", dt = " << dt << "): particle " << p
+       << " would move by dt*|du/dt| = " << dt * std::sqrt(v2)
+       << " rad in one step (more than pi/2); likely cause: dt too large for the flow or Brownian rates (estimated "
+          "stable step "
+       << stable_step() << "). The last good state is kept.";
+    throw RuntimeFailure(os.str());
+  }
+  if (broken < count) {
+    const auto k = static_cast<std::size_t>(broken);
+    const double r2 = store_.x[k] * store_.x[k] + store_.y[k] * store_.y[k] + store_.z[k] * store_.z[k];
+    const bool bad_position = !std::isfinite(r2) || std::abs(r2 - 1.0) > 1e-10;
+    std::ostringstream os;
+    os.precision(6);
+    os << "SPH run diverged at step " << steps_ + 1 << " (t = " << t_ << ", dt = " << dt << "): particle "
+       << store_.id[k] << " has " << (bad_position ? "a non-finite or off-sphere position" : "density psi <= 0")
+       << "; likely cause: dt too large for the Brownian/flow rates (estimated stable step " << stable_step()
+       << "). The last good state is kept.";
+    throw RuntimeFailure(os.str());
   }
 }
 
