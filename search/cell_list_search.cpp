@@ -104,6 +104,12 @@ void CellListSearch::build(ParticleStore& store) {
   for (std::size_t j = 0; j < n; ++j) order_[cell_start_[key[j]]++] = static_cast<std::uint32_t>(j);
   for (std::size_t c = total_cells; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
   cell_start_[0] = 0;
+  for (int k = 0; k < classes_; ++k) {
+    Grid& g = grid_[k];
+    g.slot_begin = cell_start_[g.first_cell];
+    g.slot_end = cell_start_[g.first_cell + g.cells];
+    g.flat = g.cells > 0 && members[k] <= flat_class_members;
+  }
   store.reorder(order_);
   n_ = n;
 }

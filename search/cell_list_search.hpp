@@ -17,6 +17,10 @@
 //    by count → exclusive scan → stable permute. A row of up to five cells along axis 0 is then
 //    one contiguous slot range, so a query emits at most 25 ranges per side and class; the real
 //    and ghost sides' ranges are merged so no slot is visited twice.
+//  * A class of at most 128 members (the wide kernels of a sparse region, every class of a
+//    small N) is one slot range: walking its ≤ 50 rows of mostly empty cells cost more than the
+//    dot products of its members (measured: 128 is ~5% faster per step than none at N = 10³–10⁴,
+//    ≤ 2% at 10⁵; 256 and 512 are slower).
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -45,6 +49,12 @@ class CellListSearch {
     for (int k = 0; k < classes_; ++k) {
       const Grid& g = grid_[k];
       if (g.cells == 0) continue;
+      if (g.flat) {
+        // A sparse class is cheaper to hand over whole (its few members are rejected by one
+        // dot product each) than to walk up to 50 rows of mostly empty cells.
+        if (box_near(g, q0, q1, q2) || box_near(g, -q0, -q1, -q2)) f(g.slot_begin, g.slot_end);
+        continue;
+      }
       const int nr = rows_near(g, q0, q1, q2, real);
       const int ng = rows_near(g, -q0, -q1, -q2, ghost);
       emit_merged(real, nr, ghost, ng, f);
@@ -79,7 +89,20 @@ class CellListSearch {
     double reach = 0.0;
     std::size_t first_cell = 0;
     std::size_t cells = 0;
+    bool flat = false;  // at most flat_class_members members: queried as one range
+    std::size_t slot_begin = 0, slot_end = 0;
   };
+
+  // Members up to which a class is handed to the sums whole (header comment).
+  static constexpr std::size_t flat_class_members = 128;
+
+  // Whether the window of half-width reach around q meets the class's grid box.
+  static bool box_near(const Grid& g, double q0, double q1, double q2) noexcept {
+    int c0, c1;
+    return axis_window(q2, g.reach, g.lo[2], g.inv_edge, g.n[2], c0, c1) &&
+           axis_window(q1, g.reach, g.lo[1], g.inv_edge, g.n[1], c0, c1) &&
+           axis_window(q0, g.reach, g.lo[0], g.inv_edge, g.n[0], c0, c1);
+  }
 
   // Cells c0..c1 along one axis that meet [q − r, q + r]; false if the window misses the grid.
   static bool axis_window(double q, double r, double lo, double inv_edge, int n, int& c0, int& c1) noexcept {
