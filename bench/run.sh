@@ -84,7 +84,7 @@ if [[ "${SKIP_TTA:-0}" != 1 ]]; then
   mkdir -p "$tta"
   OMP_WAIT_POLICY=${TTA_OMP_WAIT_POLICY:-passive} "$build/bench/time_to_accuracy/time_to_accuracy" \
     --out "$tta" --threads 2 \
-    ${TTA_GRID:---sph-N 300,1000,3000 --sph-neighbours 30,100 --sph-integrators euler,heun \
+    ${TTA_GRID:---sph-N 300,1000,3000,10000 --sph-neighbours 100,300,1000 --sph-integrators euler,heun \
       --sph-dt-fraction 0.5 --sph-init fibonacci --sph-pilot previous,lagged \
       --bd-N 1000,10000,100000,1000000 --bd-dt 0.02,0.005} \
     | tee "$tta/table.md"
