@@ -283,6 +283,26 @@ TEST_CASE("divergence guard: Pe = 1e4 with dt = 1 stops with a diagnostic and ke
   }
 }
 
+TEST_CASE("divergence guard: the diagnostic names the same particle and step for 1 and 2 threads") {
+  // The guard's scans run threaded and report the lowest offending index; the message (particle,
+  // step, displacement) must not depend on which thread found it first.
+  std::string messages[2];
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    SphOptions o = paper_options(3000, 0.3, 1.0);
+    SphSolver solver({4.0, Flow::elongation(1e4)}, o);
+    solver.on_warning = {};
+    try {
+      solver.advance_to(50.0);
+    } catch (const RuntimeFailure& e) {
+      messages[threads - 1] = e.what();
+    }
+  }
+  omp_set_num_threads(2);
+  REQUIRE(messages[0].find("diverged") != std::string::npos);
+  CHECK(messages[0] == messages[1]);
+}
+
 TEST_CASE("bad options throw InvalidArgument naming the parameter") {
   auto expect_param = [](SphOptions o, double U, const std::string& param) {
     try {
