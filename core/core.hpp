@@ -8,6 +8,7 @@
 #include "core/geometry.hpp"
 #include "core/initial_states.hpp"
 #include "core/order_parameter.hpp"
+#include "core/particle_moment.hpp"
 #include "core/particle_store.hpp"
 #include "core/solver.hpp"
 #include "core/watson.hpp"

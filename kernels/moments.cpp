@@ -155,11 +155,6 @@ FourthMoment fourth_moment_estimate(const ParticleStore& store, KernelKind kind)
   return assemble_fourth(s.m4, symmetric_matrix(s.m2), s.w0);
 }
 
-Eigen::Matrix3d particle_second_moment(const ParticleStore& store) {
-  const Sums s = reduce<false>(store, [](double, double& w0, double& w2, double& w4) { w0 = 0.0, w2 = 1.0, w4 = 0.0; });
-  return symmetric_matrix(s.m2);
-}
-
 FourthMoment particle_fourth_moment(const ParticleStore& store) {
   const Sums s = reduce<true>(store, [](double, double& w0, double& w2, double& w4) { w0 = 0.0, w2 = 0.0, w4 = 1.0; });
   return assemble_fourth(s.m4, Eigen::Matrix3d::Zero(), 0.0);

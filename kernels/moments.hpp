@@ -8,13 +8,15 @@
 //   ⟨uuuu⟩ = (1/N) Σ_j [a_j u_j⊗4 + b_j Sym(δ u_j u_j) + c_j Sym(δδ)].
 // These are exact for the SPH ψ (no quadrature): the only error against the true distribution
 // is the estimate's own (bias O(h²), sampling O(N^-1/2)). The raw particle moments (1/N) Σ u_j u_j
-// are there for comparison. Director and order parameter: core/order_parameter.hpp.
+// (core/particle_moment.hpp) and (1/N) Σ u_j⊗4 are there for comparison. Director and order
+// parameter: core/order_parameter.hpp.
 //
-// Reduction: particles are summed in fixed blocks of 4096, each block in slot order, then the
+// Reduction: particles are summed in fixed blocks of 512, each block in slot order, then the
 // block sums in block order — the result depends on the store order, never on the thread count.
 #include <Eigen/Dense>
 
 #include "core/order_parameter.hpp"
+#include "core/particle_moment.hpp"
 #include "core/particle_store.hpp"
 #include "kernels/kernel_kind.hpp"
 
@@ -22,8 +24,6 @@ namespace kinsph {
 
 Eigen::Matrix3d second_moment_estimate(const ParticleStore& store, KernelKind kind);
 FourthMoment fourth_moment_estimate(const ParticleStore& store, KernelKind kind);
-/// (1/N) Σ u_j u_j.
-Eigen::Matrix3d particle_second_moment(const ParticleStore& store);
 /// (1/N) Σ u_j⊗4 in the FourthMoment layout.
 FourthMoment particle_fourth_moment(const ParticleStore& store);
 
