@@ -117,13 +117,15 @@ FourthMoment assemble_fourth(const std::array<double, quad_count>& t4, const Eig
 }
 
 // The kernel integrals of the last width seen: uniform or slowly varying widths repeat.
-struct CachedMoments {
+// `Integrals` is kernel_moments (everything) or kernel_second_moments (α, β: ⟨uu⟩ needs no more).
+template <class Moments, Moments (*Integrals)(KernelKind, double)>
+struct CachedIntegrals {
   KernelKind kind;
   double h = -1.0;
-  KernelMoments m{};
-  const KernelMoments& at(double hj) {
+  Moments m{};
+  const Moments& at(double hj) {
     if (hj != h) {
-      m = kernel_moments(kind, hj);
+      m = Integrals(kind, hj);
       h = hj;
     }
     return m;
@@ -133,10 +135,9 @@ struct CachedMoments {
 }  // namespace
 
 Eigen::Matrix3d second_moment_estimate(const ParticleStore& store, KernelKind kind) {
-  double last_h = -1.0;
-  SecondMoments m{};
-  const Sums s = reduce<false>(store, [=](double h, double& w0, double& w2, double& w4) mutable {
-    if (h != last_h) m = kernel_second_moments(kind, h), last_h = h;
+  CachedIntegrals<SecondMoments, kernel_second_moments> cache{kind};
+  const Sums s = reduce<false>(store, [cache](double h, double& w0, double& w2, double& w4) mutable {
+    const SecondMoments& m = cache.at(h);
     w0 = m.beta;
     w2 = m.alpha - m.beta;
     w4 = 0.0;
@@ -145,7 +146,7 @@ Eigen::Matrix3d second_moment_estimate(const ParticleStore& store, KernelKind ki
 }
 
 FourthMoment fourth_moment_estimate(const ParticleStore& store, KernelKind kind) {
-  CachedMoments cache{kind};
+  CachedIntegrals<KernelMoments, kernel_moments> cache{kind};
   const Sums s = reduce<true>(store, [cache](double h, double& w0, double& w2, double& w4) mutable {
     const KernelMoments& m = cache.at(h);
     w0 = m.fourth.c;

@@ -231,39 +231,38 @@ void SphSolver::check_state(double dt) const {
   // Both scans run threaded and report the lowest offending index, so the message does not
   // depend on the thread count.
   const auto count = static_cast<std::ptrdiff_t>(n);
+  // First-stage displacement of particle id p, and whether slot k lost its position or density.
+  auto displacement = [&](std::ptrdiff_t p) {
+    return dt * std::sqrt(kx_[0][p] * kx_[0][p] + ky_[0][p] * ky_[0][p] + kz_[0][p] * kz_[0][p]);
+  };
+  auto off_sphere = [&](std::ptrdiff_t k) {
+    const double r2 = store_.x[k] * store_.x[k] + store_.y[k] * store_.y[k] + store_.z[k] * store_.z[k];
+    return !std::isfinite(r2) || std::abs(r2 - 1.0) > 1e-10;
+  };
+  auto bad_density = [&](std::ptrdiff_t k) { return !(store_.psi[k] > 0.0) || !std::isfinite(store_.psi[k]); };
   std::ptrdiff_t fast = count, broken = count;
 #pragma omp parallel for schedule(static) reduction(min : fast)
-  for (std::ptrdiff_t p = 0; p < count; ++p) {
-    const double v2 = kx_[0][p] * kx_[0][p] + ky_[0][p] * ky_[0][p] + kz_[0][p] * kz_[0][p];
-    if (!(dt * std::sqrt(v2) <= std::numbers::pi / 2)) fast = std::min(fast, p);
-  }
+  for (std::ptrdiff_t p = 0; p < count; ++p)
+    if (!(displacement(p) <= std::numbers::pi / 2)) fast = std::min(fast, p);
 #pragma omp parallel for schedule(static) reduction(min : broken)
-  for (std::ptrdiff_t k = 0; k < count; ++k) {
-    const double r2 = store_.x[k] * store_.x[k] + store_.y[k] * store_.y[k] + store_.z[k] * store_.z[k];
-    const bool bad_position = !std::isfinite(r2) || std::abs(r2 - 1.0) > 1e-10;
-    const bool bad_density = !(store_.psi[k] > 0.0) || !std::isfinite(store_.psi[k]);
-    if (bad_position || bad_density) broken = std::min(broken, k);
-  }
+  for (std::ptrdiff_t k = 0; k < count; ++k)
+    if (off_sphere(k) || bad_density(k)) broken = std::min(broken, k);
   if (fast < count) {
-    const auto p = static_cast<std::size_t>(fast);
-    const double v2 = kx_[0][p] * kx_[0][p] + ky_[0][p] * ky_[0][p] + kz_[0][p] * kz_[0][p];
     std::ostringstream os;
     os.precision(6);
-    os << "SPH run diverged at step " << steps_ + 1 << " (t = " << t_ << ", dt = " << dt << "): particle " << p
-       << " would move by dt*|du/dt| = " << dt * std::sqrt(v2)
+    os << "SPH run diverged at step " << steps_ + 1 << " (t = " << t_ << ", dt = " << dt << "): particle " << fast
+       << " would move by dt*|du/dt| = " << displacement(fast)
        << " rad in one step (more than pi/2); likely cause: dt too large for the flow or Brownian rates (estimated "
           "stable step "
        << stable_step() << "). The last good state is kept.";
     throw RuntimeFailure(os.str());
   }
   if (broken < count) {
-    const auto k = static_cast<std::size_t>(broken);
-    const double r2 = store_.x[k] * store_.x[k] + store_.y[k] * store_.y[k] + store_.z[k] * store_.z[k];
-    const bool bad_position = !std::isfinite(r2) || std::abs(r2 - 1.0) > 1e-10;
     std::ostringstream os;
     os.precision(6);
     os << "SPH run diverged at step " << steps_ + 1 << " (t = " << t_ << ", dt = " << dt << "): particle "
-       << store_.id[k] << " has " << (bad_position ? "a non-finite or off-sphere position" : "density psi <= 0")
+       << store_.id[broken] << " has "
+       << (off_sphere(broken) ? "a non-finite or off-sphere position" : "density psi <= 0")
        << "; likely cause: dt too large for the Brownian/flow rates (estimated stable step " << stable_step()
        << "). The last good state is kept.";
     throw RuntimeFailure(os.str());
