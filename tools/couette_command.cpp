@@ -38,9 +38,9 @@ struct Profiles {
 void write_gnuplot_png(const std::string& png, const std::vector<double>& y_faces, const std::vector<double>& y_cells,
                        const Profiles& p, const std::string& title) {
   // Script next to the picture, run there by the plots' shared renderer.
-  const std::size_t slash = png.rfind('/');
-  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : png.substr(0, slash);
-  const std::string name = slash == std::string::npos ? png : png.substr(slash + 1);
+  const std::filesystem::path path(png);
+  const std::string dir = path.has_parent_path() ? path.parent_path().string() : ".";
+  const std::string name = path.filename().string();
   std::ostringstream gp;
   gp.precision(10);
   // Inline data blocks: the script alone reproduces the picture.
