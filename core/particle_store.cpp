@@ -1,6 +1,9 @@
 #include "core/particle_store.hpp"
 
+#include <omp.h>
+
 #include <cmath>
+#include <iterator>
 #include <numeric>
 
 #include "core/errors.hpp"
@@ -8,8 +11,22 @@
 namespace kinsph {
 
 namespace {
+// Below this size a permutation runs array-parallel (each thread moves whole arrays through its
+// own scratch: one parallel region per reorder), above it element-parallel (one region per array,
+// one scratch). At N = 10⁴ the 16 regions of the element-parallel form cost ≈ 0.27 ms of thread
+// wake-ups per build against ≈ 0.1 ms of copying (measured, 2 threads, OMP_WAIT_POLICY=passive);
+// above 2¹⁸ the copying dominates, and one scratch keeps the transient memory at 8 B a particle.
+constexpr std::size_t array_parallel_below = std::size_t{1} << 18;
+
 template <class T>
-void permute(AlignedVector<T>& a, std::span<const std::uint32_t> order, AlignedVector<T>& scratch) {
+void permute_serial(AlignedVector<T>& a, std::span<const std::uint32_t> order, AlignedVector<T>& scratch) {
+  scratch.resize(a.size());
+  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = a[order[k]];
+  a.swap(scratch);
+}
+
+template <class T>
+void permute_threaded(AlignedVector<T>& a, std::span<const std::uint32_t> order, AlignedVector<T>& scratch) {
   scratch.resize(a.size());
   const auto n = static_cast<std::ptrdiff_t>(order.size());
   // A gather: every slot written once, so threads cannot change the result.
@@ -35,11 +52,28 @@ void ParticleStore::reorder(std::span<const std::uint32_t> order) {
     if (k >= size() || seen[k]) throw_invalid("order", k, "a permutation of 0..N-1");
     seen[k] = 1;
   }
+  AlignedVector<double>* const arrays[] = {&x, &y, &z, &h, &cos_support, &psi, &gx, &gy, &gz, &vx, &vy, &vz, &x0, &y0, &z0};
+  constexpr int array_count = static_cast<int>(std::size(arrays));
+  if (size() < array_parallel_below && size() >= 4096 && omp_get_max_threads() > 1) {
+#pragma omp parallel
+    {
+      AlignedVector<double> scratch;
+#pragma omp for schedule(static)
+      for (int a = 0; a <= array_count; ++a) {
+        if (a < array_count) {
+          permute_serial(*arrays[a], order, scratch);
+        } else {
+          AlignedVector<std::uint32_t> iscratch;
+          permute_serial(id, order, iscratch);
+        }
+      }
+    }
+    return;
+  }
   AlignedVector<double> scratch;
-  for (auto* a : {&x, &y, &z, &h, &cos_support, &psi, &gx, &gy, &gz, &vx, &vy, &vz, &x0, &y0, &z0})
-    permute(*a, order, scratch);
+  for (auto* a : arrays) permute_threaded(*a, order, scratch);
   AlignedVector<std::uint32_t> iscratch;
-  permute(id, order, iscratch);
+  permute_threaded(id, order, iscratch);
 }
 
 void ParticleStore::set_width(std::size_t i, double hi) {
