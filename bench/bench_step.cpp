@@ -258,8 +258,11 @@ void step_cases(benchmark::internal::Benchmark* b) {
 }
 
 void phase_cases(benchmark::internal::Benchmark* b) {
+  // 10⁴ with 1 thread too: the phase shares side by side show where the two-thread step loses.
   for (long n : {10000L, 1000000L})
-    for (long pilot : {0L, 1L, 2L}) b->Args({n, 2, 2, pilot});
+    for (long pilot : {0L, 1L, 2L})
+      for (long threads : {1L, 2L})
+        if (n < 1000000L || threads == 2) b->Args({n, 2, threads, pilot});
 }
 
 }  // namespace

@@ -175,14 +175,22 @@ void SphSolver::restore_start() {
   }
 }
 
-void SphSolver::set_stage_positions(double dt, std::span<const double> weights) {
+void SphSolver::set_stage_positions(double dt, std::span<const double> weights, int save_stage) {
   // Stage points u0 + dt Σ w_s k_s are pulled back onto the sphere by normalisation: a retraction
   // that agrees with the exponential map to second order in dt·|k|, so it keeps each method's order.
+  // With save_stage ≥ 0 the current rates are first stored as that stage (save_rates) in the same
+  // loop: a slot only reads its own particle's rates, and one threaded loop is one thread wake-up
+  // fewer per stage (≈ 20 µs each on this VM, a visible share of a 5 ms step at N = 10⁴).
   const std::size_t n = store_.size();
   const int stages = static_cast<int>(weights.size());
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t p = store_.id[k];
+    if (save_stage >= 0) {
+      kx_[save_stage][p] = store_.vx[k];
+      ky_[save_stage][p] = store_.vy[k];
+      kz_[save_stage][p] = store_.vz[k];
+    }
     double px = ux0_[p], py = uy0_[p], pz = uz0_[p];
     for (int s = 0; s < stages; ++s) {
       if (weights[s] == 0.0) continue;
@@ -241,12 +249,12 @@ void SphSolver::check_state(double dt) const {
   };
   auto bad_density = [&](std::ptrdiff_t k) { return !(store_.psi[k] > 0.0) || !std::isfinite(store_.psi[k]); };
   std::ptrdiff_t fast = count, broken = count;
-#pragma omp parallel for schedule(static) reduction(min : fast)
-  for (std::ptrdiff_t p = 0; p < count; ++p)
-    if (!(displacement(p) <= std::numbers::pi / 2)) fast = std::min(fast, p);
-#pragma omp parallel for schedule(static) reduction(min : broken)
-  for (std::ptrdiff_t k = 0; k < count; ++k)
-    if (off_sphere(k) || bad_density(k)) broken = std::min(broken, k);
+  // One loop for both scans (particle ids and slots both run over 0..N−1): one thread wake-up.
+#pragma omp parallel for schedule(static) reduction(min : fast, broken)
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
+    if (!(displacement(i) <= std::numbers::pi / 2)) fast = std::min(fast, i);
+    if (off_sphere(i) || bad_density(i)) broken = std::min(broken, i);
+  }
   if (fast < count) {
     std::ostringstream os;
     os.precision(6);
@@ -278,39 +286,32 @@ void SphSolver::step_fixed(double dt) {
       case IntegratorKind::euler: {
         evaluate_rates(t_);
         maybe_warn_step(dt);
-        save_rates(0);
         const double w[] = {1.0};
-        set_stage_positions(dt, w);
+        set_stage_positions(dt, w, 0);
         break;
       }
       case IntegratorKind::heun: {
         evaluate_rates(t_);
         maybe_warn_step(dt);
-        save_rates(0);
         const double w1[] = {1.0};
-        set_stage_positions(dt, w1);
+        set_stage_positions(dt, w1, 0);
         evaluate_rates(t_ + dt);
-        save_rates(1);
-        set_stage_positions(dt, heun_b);
+        set_stage_positions(dt, heun_b, 1);
         break;
       }
       case IntegratorKind::rk4: {
         evaluate_rates(t_);
         maybe_warn_step(dt);
-        save_rates(0);
         const double w1[] = {0.5};
-        set_stage_positions(dt, w1);
+        set_stage_positions(dt, w1, 0);
         evaluate_rates(t_ + 0.5 * dt);
-        save_rates(1);
         const double w2[] = {0.0, 0.5};
-        set_stage_positions(dt, w2);
+        set_stage_positions(dt, w2, 1);
         evaluate_rates(t_ + 0.5 * dt);
-        save_rates(2);
         const double w3[] = {0.0, 0.0, 1.0};
-        set_stage_positions(dt, w3);
+        set_stage_positions(dt, w3, 2);
         evaluate_rates(t_ + dt);
-        save_rates(3);
-        set_stage_positions(dt, rk4_b);
+        set_stage_positions(dt, rk4_b, 3);
         break;
       }
       case IntegratorKind::adaptive: break;
@@ -343,11 +344,9 @@ void SphSolver::step_adaptive(double t_limit) {
     const bool lands = dt >= t_limit - t_;
     set_stage_positions(dt, a2);
     evaluate_rates(t_ + 0.5 * dt);
-    save_rates(1);
-    set_stage_positions(dt, a3);
+    set_stage_positions(dt, a3, 1);
     evaluate_rates(t_ + 0.75 * dt);
-    save_rates(2);
-    set_stage_positions(dt, b3);
+    set_stage_positions(dt, b3, 2);
     evaluate_rates(t_ + dt);
     save_rates(3);
     // RMS over particles of the embedded error |Δu_i|, against the absolute tolerance (u is a unit vector).

@@ -67,7 +67,8 @@ class SphSolver final : public Solver {
   void save_rates(int stage);                    // store.v* → k_[stage] (by particle id)
   void save_start();                             // positions and widths → start arrays (by id)
   void restore_start();
-  void set_stage_positions(double dt, std::span<const double> weights);  // u0 + dt Σ w_s k_s, normalised
+  // u0 + dt Σ w_s k_s, normalised; with save_stage ≥ 0, save_rates(save_stage) first, in the same loop
+  void set_stage_positions(double dt, std::span<const double> weights, int save_stage = -1);
   void check_state(double dt) const;             // divergence guard; throws RuntimeFailure
   void maybe_warn_step(double dt);
   void step_fixed(double dt);
