@@ -6,21 +6,23 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/parallel_threshold.hpp"
 
 namespace kinsph {
 
 Eigen::Matrix3d particle_second_moment(const ParticleStore& store) {
   const std::size_t n = store.size();
   if (n == 0) throw_invalid("store.size()", n, "at least 1 particle");
-  // 512 keeps two threads balanced from a few thousand particles on (the pass runs twice a step
-  // in the search's frame), while the sum stays the same for any thread count.
+  // Fixed 512-particle blocks: the sum is the same for any thread count. The pass runs twice a
+  // step (the search's frame); it is threaded only from light_loop_parallel_from, below which a
+  // thread wake-up costs more than the pass.
   constexpr std::size_t block = 512;
   const std::size_t blocks = (n + block - 1) / block;
   std::vector<std::array<double, 6>> partial(blocks);
   const double* x = store.x.data();
   const double* y = store.y.data();
   const double* z = store.z.data();
-#pragma omp parallel for schedule(static) if (blocks > 4)
+#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
   for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(blocks); ++b) {
     std::array<double, 6> s{};
     const std::size_t end = std::min(n, (static_cast<std::size_t>(b) + 1) * block);

@@ -7,15 +7,17 @@
 #include <numeric>
 
 #include "core/errors.hpp"
+#include "core/parallel_threshold.hpp"
 
 namespace kinsph {
 
 namespace {
-// Below this size a permutation runs array-parallel (each thread moves whole arrays through its
-// own scratch: one parallel region per reorder), above it element-parallel (one region per array,
-// one scratch). At N = 10⁴ the 16 regions of the element-parallel form cost ≈ 0.27 ms of thread
-// wake-ups per build against ≈ 0.1 ms of copying (measured, 2 threads, OMP_WAIT_POLICY=passive);
-// above 2¹⁸ the copying dominates, and one scratch keeps the transient memory at 8 B a particle.
+// Three regimes. Up to light_loop_parallel_from the permutation is serial (its 16 gathers are
+// cheaper than waking a thread). From there to 2¹⁸ it is array-parallel: each thread moves whole
+// arrays through its own scratch, one parallel region per reorder. Above 2¹⁸ it is element-
+// parallel, one region per array with one scratch, which keeps the transient memory at 8 B a
+// particle where the copying, not the wake-ups, is the cost. (At N = 10⁴ the element-parallel
+// form's 16 regions cost ≈ 0.27 ms per cell-list build on two threads, measured.)
 constexpr std::size_t array_parallel_below = std::size_t{1} << 18;
 
 template <class T>
@@ -30,7 +32,7 @@ void permute_threaded(AlignedVector<T>& a, std::span<const std::uint32_t> order,
   scratch.resize(a.size());
   const auto n = static_cast<std::ptrdiff_t>(order.size());
   // A gather: every slot written once, so threads cannot change the result.
-#pragma omp parallel for schedule(static) if (n >= 4096)
+#pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < n; ++k) scratch[k] = a[order[k]];
   a.swap(scratch);
 }
@@ -54,7 +56,14 @@ void ParticleStore::reorder(std::span<const std::uint32_t> order) {
   }
   AlignedVector<double>* const arrays[] = {&x, &y, &z, &h, &cos_support, &psi, &gx, &gy, &gz, &vx, &vy, &vz, &x0, &y0, &z0};
   constexpr int array_count = static_cast<int>(std::size(arrays));
-  if (size() < array_parallel_below && size() >= 4096 && omp_get_max_threads() > 1) {
+  if (size() < light_loop_parallel_from || omp_get_max_threads() == 1) {
+    AlignedVector<double> scratch;
+    for (auto* a : arrays) permute_serial(*a, order, scratch);
+    AlignedVector<std::uint32_t> iscratch;
+    permute_serial(id, order, iscratch);
+    return;
+  }
+  if (size() < array_parallel_below) {
 #pragma omp parallel
     {
       AlignedVector<double> scratch;

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/errors.hpp"
+#include "core/parallel_threshold.hpp"
 #include "search/collect_neighbours.hpp"
 #include "search/second_moment_frame.hpp"
 
@@ -34,7 +35,7 @@ void CellListSearch::build(ParticleStore& store) {
   // The per-particle loops of a build are independent writes (threads cannot change the result);
   // only the count, scan and permutation below stay serial, to keep the sort stable.
   const auto count = static_cast<std::ptrdiff_t>(n);
-  constexpr std::ptrdiff_t parallel_from = 4096;
+  constexpr auto parallel_from = static_cast<std::ptrdiff_t>(light_loop_parallel_from);
 #pragma omp parallel for schedule(static) if (count >= parallel_from)
   for (std::ptrdiff_t j = 0; j < count; ++j) {
     const Eigen::Vector3d q = frame * Eigen::Vector3d(store.x[j], store.y[j], store.z[j]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/errors.hpp"
+#include "core/parallel_threshold.hpp"
 
 namespace kinsph::search_detail {
 
@@ -22,10 +23,11 @@ void classify_widths(const ParticleStore& store, WidthClasses& wc) {
   wc.class_of.resize(n);
   if (n == 0) return;
   const auto count = static_cast<std::ptrdiff_t>(n);
+  constexpr auto parallel_from = static_cast<std::ptrdiff_t>(light_loop_parallel_from);
   double widest = 0.0;  // a max: the same for any thread count
-#pragma omp parallel for schedule(static) reduction(max : widest) if (count >= 4096)
+#pragma omp parallel for schedule(static) reduction(max : widest) if (count >= parallel_from)
   for (std::ptrdiff_t j = 0; j < count; ++j) widest = std::max(widest, padded_chord_reach(store.cos_support[j]));
-#pragma omp parallel for schedule(static) if (count >= 4096)
+#pragma omp parallel for schedule(static) if (count >= parallel_from)
   for (std::ptrdiff_t j = 0; j < count; ++j) {
     const double r = padded_chord_reach(store.cos_support[j]);
     // frexp gives (widest/r)² = m·2^e with m in [0.5, 1): floor(log2((widest/r)²)) = e − 1,

@@ -1,5 +1,5 @@
-// ParticleStore::reorder moves every array together, exactly, whatever the thread count and on
-// both sides of its array-parallel / element-parallel switch (2¹⁸ particles).
+// ParticleStore::reorder moves every array together, exactly, whatever the thread count and in
+// each of its three regimes: serial (below 2¹⁶), array-parallel (2¹⁶…2¹⁸), element-parallel.
 #include <doctest/doctest.h>
 
 #include <omp.h>
@@ -50,7 +50,7 @@ void check_reorder(std::size_t n, int threads) {
 
 }  // namespace
 
-TEST_CASE("reorder applies one permutation to every array, for 1 and 2 threads, small and large stores") {
-  for (std::size_t n : {std::size_t{100}, std::size_t{5000}, std::size_t{300000}})
+TEST_CASE("reorder applies one permutation to every array, for 1 and 2 threads, in every size regime") {
+  for (std::size_t n : {std::size_t{100}, std::size_t{100000}, std::size_t{300000}})
     for (int threads : {1, 2}) check_reorder(n, threads);
 }

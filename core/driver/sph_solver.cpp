@@ -9,6 +9,7 @@
 
 #include "core/driver/stable_step.hpp"
 #include "core/errors.hpp"
+#include "core/parallel_threshold.hpp"
 #include "core/initial_states.hpp"
 #include "kernels/moments.hpp"
 
@@ -124,7 +125,9 @@ void SphSolver::evaluate_rates(double t) {
   const double* gx = store_.gx.data();
   const double* gy = store_.gy.data();
   const double* gz = store_.gz.data();
-#pragma omp parallel for simd schedule(static)
+  // This and the driver's other per-particle loops do a few nanoseconds of work a particle, so
+  // they take threads only from light_loop_parallel_from on (core/parallel_threshold.hpp).
+#pragma omp parallel for simd schedule(static) if (n >= light_loop_parallel_from)
   for (std::size_t i = 0; i < n; ++i) {
     const double mx = m00 * x[i] + m01 * y[i] + m02 * z[i];
     const double my = m10 * x[i] + m11 * y[i] + m12 * z[i];
@@ -142,7 +145,7 @@ void SphSolver::save_rates(int stage) {
   auto& ky = ky_[stage];
   auto& kz = kz_[stage];
   const std::size_t n = store_.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t p = store_.id[k];
     kx[p] = store_.vx[k];
@@ -153,7 +156,7 @@ void SphSolver::save_rates(int stage) {
 
 void SphSolver::save_start() {
   const std::size_t n = store_.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t p = store_.id[k];
     ux0_[p] = store_.x[k];
@@ -165,7 +168,7 @@ void SphSolver::save_start() {
 
 void SphSolver::restore_start() {
   const std::size_t n = store_.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t p = store_.id[k];
     store_.x[k] = ux0_[p];
@@ -183,7 +186,7 @@ void SphSolver::set_stage_positions(double dt, std::span<const double> weights, 
   // fewer per stage (≈ 20 µs each on this VM, a visible share of a 5 ms step at N = 10⁴).
   const std::size_t n = store_.size();
   const int stages = static_cast<int>(weights.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t p = store_.id[k];
     if (save_stage >= 0) {
@@ -250,7 +253,7 @@ void SphSolver::check_state(double dt) const {
   auto bad_density = [&](std::ptrdiff_t k) { return !(store_.psi[k] > 0.0) || !std::isfinite(store_.psi[k]); };
   std::ptrdiff_t fast = count, broken = count;
   // One loop for both scans (particle ids and slots both run over 0..N−1): one thread wake-up.
-#pragma omp parallel for schedule(static) reduction(min : fast, broken)
+#pragma omp parallel for schedule(static) reduction(min : fast, broken) if (n >= light_loop_parallel_from)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     if (!(displacement(i) <= std::numbers::pi / 2)) fast = std::min(fast, i);
     if (off_sphere(i) || bad_density(i)) broken = std::min(broken, i);
