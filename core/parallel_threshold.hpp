@@ -14,4 +14,8 @@ namespace kinsph {
 
 inline constexpr std::size_t light_loop_parallel_from = std::size_t{1} << 16;
 
+/// Loops of tens of nanoseconds a particle (a kernel's normalisation or moment integrals for
+/// each width) pay for their threads from a few thousand particles on.
+inline constexpr std::size_t moderate_loop_parallel_from = std::size_t{1} << 12;
+
 }  // namespace kinsph

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <numbers>
 
+#include "core/parallel_threshold.hpp"
 #include "kernels/kernel_integrals.hpp"
 
 namespace kinsph {
@@ -48,7 +49,7 @@ void DensityEstimator::prepare(const ParticleStore& store) {
     return;
   }
   const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= moderate_loop_parallel_from)
   for (std::ptrdiff_t j = 0; j < count; ++j) constants(width_[j], &scale_weight_[2 * j]);
 }
 

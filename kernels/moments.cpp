@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/parallel_threshold.hpp"
 #include "kernels/kernel_integrals.hpp"
 
 namespace kinsph {
@@ -61,7 +62,7 @@ Sums reduce(const ParticleStore& store, Weights&& weights) {
   const std::size_t blocks = (n + block_size - 1) / block_size;
   std::vector<Sums> partial(blocks);
   const auto nb = static_cast<std::ptrdiff_t>(blocks);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= moderate_loop_parallel_from)
   for (std::ptrdiff_t b = 0; b < nb; ++b) {
     Sums s;
     auto w = weights;  // per-thread copy (it may cache the last width's integrals)
