@@ -54,7 +54,8 @@ void ParticleStore::reorder(std::span<const std::uint32_t> order) {
     if (k >= size() || seen[k]) throw_invalid("order", k, "a permutation of 0..N-1");
     seen[k] = 1;
   }
-  AlignedVector<double>* const arrays[] = {&x, &y, &z, &h, &cos_support, &psi, &gx, &gy, &gz, &vx, &vy, &vz, &x0, &y0, &z0};
+  AlignedVector<double>* const arrays[] = {&x,  &y,  &z,  &h,  &cos_support, &psi, &gx, &gy,
+                                           &gz, &vx, &vy, &vz, &x0,          &y0,  &z0};
   constexpr int array_count = static_cast<int>(std::size(arrays));
   if (size() < light_loop_parallel_from || omp_get_max_threads() == 1) {
     AlignedVector<double> scratch;
