@@ -9,8 +9,8 @@
 
 #include "core/driver/stable_step.hpp"
 #include "core/errors.hpp"
-#include "core/parallel_threshold.hpp"
 #include "core/initial_states.hpp"
+#include "core/parallel_threshold.hpp"
 #include "kernels/moments.hpp"
 
 namespace kinsph {
