@@ -51,6 +51,25 @@ TEST_CASE("neighbour lists are identical with 1 and 2 threads") {
   check_thread_independence<BruteForceSearch>(small);
 }
 
+TEST_CASE("a cell-list build above the light-loop threshold orders the store the same for 1 and 2 threads") {
+  // From 2^16 particles the build's fold, keys, width classes, frame moment and the store's
+  // permutation run threaded (core/parallel_threshold.hpp); below it, serially on any thread count.
+  ParticleStore s0 = make_state(Dist::watson50, 70000, 5);
+  set_widths(s0, Dist::watson50, Widths::varying, 4);
+  auto build = [&](int threads) {
+    omp_set_num_threads(threads);
+    ParticleStore s = s0;
+    CellListSearch search;
+    search.build(s);
+    omp_set_num_threads(2);
+    return s;
+  };
+  const ParticleStore a = build(1), b = build(2);
+  CHECK(a.id == b.id);
+  CHECK(a.x == b.x);
+  CHECK(a.cos_support == b.cos_support);
+}
+
 TEST_CASE("all searches give the same rows in the same slot order for the same store order") {
   // Rows are increasing in slot, so after one search has ordered the store, every other search
   // built on that store (it may reorder again: compare after its own build) lists the same rows.
