@@ -20,19 +20,13 @@ namespace {
 // form's 16 regions cost ≈ 0.27 ms per cell-list build on two threads, measured.)
 constexpr std::size_t array_parallel_below = std::size_t{1} << 18;
 
+// A gather into the scratch, then a swap: every slot is written once, so threads cannot change
+// the result. `threaded` splits the slots among the team (element-parallel).
 template <class T>
-void permute_serial(AlignedVector<T>& a, std::span<const std::uint32_t> order, AlignedVector<T>& scratch) {
-  scratch.resize(a.size());
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = a[order[k]];
-  a.swap(scratch);
-}
-
-template <class T>
-void permute_threaded(AlignedVector<T>& a, std::span<const std::uint32_t> order, AlignedVector<T>& scratch) {
+void permute(AlignedVector<T>& a, std::span<const std::uint32_t> order, AlignedVector<T>& scratch, bool threaded) {
   scratch.resize(a.size());
   const auto n = static_cast<std::ptrdiff_t>(order.size());
-  // A gather: every slot written once, so threads cannot change the result.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (threaded)
   for (std::ptrdiff_t k = 0; k < n; ++k) scratch[k] = a[order[k]];
   a.swap(scratch);
 }
@@ -57,33 +51,27 @@ void ParticleStore::reorder(std::span<const std::uint32_t> order) {
   AlignedVector<double>* const arrays[] = {&x,  &y,  &z,  &h,  &cos_support, &psi, &gx, &gy,
                                            &gz, &vx, &vy, &vz, &x0,          &y0,  &z0};
   constexpr int array_count = static_cast<int>(std::size(arrays));
-  if (size() < light_loop_parallel_from || omp_get_max_threads() == 1) {
-    AlignedVector<double> scratch;
-    for (auto* a : arrays) permute_serial(*a, order, scratch);
-    AlignedVector<std::uint32_t> iscratch;
-    permute_serial(id, order, iscratch);
-    return;
-  }
-  if (size() < array_parallel_below) {
+  const bool threads = size() >= light_loop_parallel_from && omp_get_max_threads() > 1;
+  if (threads && size() < array_parallel_below) {
 #pragma omp parallel
     {
       AlignedVector<double> scratch;
 #pragma omp for schedule(static)
       for (int a = 0; a <= array_count; ++a) {
         if (a < array_count) {
-          permute_serial(*arrays[a], order, scratch);
+          permute(*arrays[a], order, scratch, false);
         } else {
           AlignedVector<std::uint32_t> iscratch;
-          permute_serial(id, order, iscratch);
+          permute(id, order, iscratch, false);
         }
       }
     }
     return;
   }
   AlignedVector<double> scratch;
-  for (auto* a : arrays) permute_threaded(*a, order, scratch);
+  for (auto* a : arrays) permute(*a, order, scratch, threads);
   AlignedVector<std::uint32_t> iscratch;
-  permute_threaded(id, order, iscratch);
+  permute(id, order, iscratch, threads);
 }
 
 void ParticleStore::set_width(std::size_t i, double hi) {

@@ -284,8 +284,9 @@ TEST_CASE("divergence guard: Pe = 1e4 with dt = 1 stops with a diagnostic and ke
 }
 
 TEST_CASE("divergence guard: the diagnostic names the same particle and step for 1 and 2 threads") {
-  // The guard's scans run threaded and report the lowest offending index; the message (particle,
-  // step, displacement) must not depend on which thread found it first.
+  // The message (particle, step, displacement) must not depend on the thread count. At this N the
+  // guard's own scans run on one thread (they are threaded from 2^16 particles, where they report
+  // the lowest offending index); the sums before them run on both.
   std::string messages[2];
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);

@@ -239,8 +239,8 @@ void SphSolver::check_state(double dt) const {
   // A step that moves a particle by more than a quarter circle resolves nothing: the kernel
   // estimate (support 2h ≤ π/2) cannot follow it. Normalisation would keep such a state finite
   // and on the sphere, so the guard looks at the first-stage displacement dt·|u̇| as well.
-  // Both scans run threaded and report the lowest offending index, so the message does not
-  // depend on the thread count.
+  // The scans (threaded from light_loop_parallel_from) report the lowest offending index, so the
+  // message does not depend on the thread count.
   const auto count = static_cast<std::ptrdiff_t>(n);
   // First-stage displacement of particle id p, and whether slot k lost its position or density.
   auto displacement = [&](std::ptrdiff_t p) {
