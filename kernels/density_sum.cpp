@@ -73,4 +73,17 @@ pair_sums::RangeFunction DensityEstimator::range_function(bool gradient) const n
   }
 }
 
+pair_sums::PairRangeFunction DensityEstimator::pair_range_function(bool gradient) const noexcept {
+  const pair_sums::RangeFunctions& f = *functions_;
+  switch (kind_) {
+    case KernelKind::spline:
+      return gradient ? f.spline_density_gradient_pair : f.spline_density_pair;
+    case KernelKind::wendland:
+      return gradient ? f.wendland_density_gradient_pair : f.wendland_density_pair;
+    case KernelKind::cusp:
+    default:
+      return gradient ? f.cusp_density_gradient_pair : f.cusp_density_pair;
+  }
+}
+
 }  // namespace kinsph

@@ -17,6 +17,7 @@
 // Accuracy per pair: θ to a few ulp (fast_asin), so ψ and ∇ψ carry relative rounding errors
 // of order (number of pairs)·ε — the estimate's own statistical error dominates by far.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -75,6 +76,7 @@ class DensityEstimator {
  private:
   pair_sums::Sources sources_for(const ParticleStore& store) const;
   pair_sums::RangeFunction range_function(bool gradient) const noexcept;
+  pair_sums::PairRangeFunction pair_range_function(bool gradient) const noexcept;
 
   template <bool Gradient, class Search>
   void run_at_particles(const Search& search, ParticleStore& store) const;
@@ -111,12 +113,47 @@ pair_sums::Sums query_sum(const Search& search, pair_sums::RangeFunction sum_ran
   if (count > 0) sum_range(src, ranges, count, ux, uy, uz, s);  // no ranges: nothing to add
   return s;
 }
+
+/// The sums of two queries (neighbours in the store, so nearly the same candidates) through one
+/// pass over the union of their ranges. Each search names a query's ranges sorted and disjoint,
+/// so the union is one linear merge. A query with more ranges than fit (none measured) takes the
+/// single path instead.
+template <class Search>
+void query_pair_sum(const Search& search, pair_sums::RangeFunction sum_range, pair_sums::PairRangeFunction sum_pair,
+                    const pair_sums::Sources& src, const double* u, const double* v, pair_sums::Sums& su,
+                    pair_sums::Sums& sv) {
+  constexpr std::size_t capacity = 64;
+  pair_sums::SlotRange a[capacity]{}, b[capacity]{}, merged[2 * capacity]{};
+  std::size_t na = 0, nb = 0;
+  bool overflow = false;
+  auto collect = [&](const double* q, pair_sums::SlotRange* out, std::size_t& n) {
+    search.for_each_candidate_range(q[0], q[1], q[2], [&](std::size_t begin, std::size_t end) {
+      if (n == capacity) overflow = true;
+      else out[n++] = {begin, end};
+    });
+  };
+  collect(u, a, na);
+  collect(v, b, nb);
+  if (overflow) {
+    su = query_sum(search, sum_range, src, u[0], u[1], u[2]);
+    sv = query_sum(search, sum_range, src, v[0], v[1], v[2]);
+    return;
+  }
+  std::size_t n = 0, ia = 0, ib = 0;
+  while (ia < na || ib < nb) {
+    const pair_sums::SlotRange next = (ib == nb || (ia < na && a[ia].begin <= b[ib].begin)) ? a[ia++] : b[ib++];
+    if (n > 0 && next.begin <= merged[n - 1].end) merged[n - 1].end = std::max(merged[n - 1].end, next.end);
+    else merged[n++] = next;
+  }
+  if (n > 0) sum_pair(src, merged, n, u, v, su, sv);
+}
 }  // namespace density_detail
 
 template <bool Gradient, class Search>
 void DensityEstimator::run_at_particles(const Search& search, ParticleStore& store) const {
   const pair_sums::Sources src = sources_for(store);
   const pair_sums::RangeFunction sum_range = range_function(Gradient);
+  const pair_sums::PairRangeFunction sum_pair = pair_range_function(Gradient);
   const auto n = static_cast<std::ptrdiff_t>(store.size());
   const double* x = store.x.data();
   const double* y = store.y.data();
@@ -126,20 +163,33 @@ void DensityEstimator::run_at_particles(const Search& search, ParticleStore& sto
   double* gy = store.gy.data();
   double* gz = store.gz.data();
   std::uint64_t pairs = 0;
-  // Dynamic chunks: neighbour counts vary a lot across a nematic state. Integer pair counts
-  // make the only cross-thread reduction order-independent.
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const double ux = x[i], uy = y[i], uz = z[i];
-    const pair_sums::Sums s = density_detail::query_sum(search, sum_range, src, ux, uy, uz);
+  auto write = [&](std::ptrdiff_t i, const pair_sums::Sums& s) {
     psi[i] = s.psi;
     if constexpr (Gradient) {
       // Σ g (v − (u·v)u) = −T + (R/2) u   (pair_sums.hpp).
-      gx[i] = 0.5 * s.radial * ux - s.tx;
-      gy[i] = 0.5 * s.radial * uy - s.ty;
-      gz[i] = 0.5 * s.radial * uz - s.tz;
+      gx[i] = 0.5 * s.radial * x[i] - s.tx;
+      gy[i] = 0.5 * s.radial * y[i] - s.ty;
+      gz[i] = 0.5 * s.radial * z[i] - s.tz;
     }
-    pairs += static_cast<std::uint64_t>(s.pairs);
+    return static_cast<std::uint64_t>(s.pairs);
+  };
+  // Queries go in fixed pairs (2m, 2m + 1) — store neighbours, so after a search's build mostly
+  // of one cell — that share one pass 1 (pair_sums.hpp, AVX-512); the pairing depends on the index alone,
+  // never on the thread. Dynamic chunks: neighbour counts vary a lot across a nematic state.
+  // Integer pair counts make the only cross-thread reduction order-independent.
+  const std::ptrdiff_t query_pairs = (n + 1) / 2;
+#pragma omp parallel for schedule(dynamic, 32) reduction(+ : pairs)
+  for (std::ptrdiff_t m = 0; m < query_pairs; ++m) {
+    const std::ptrdiff_t i = 2 * m;
+    if (i + 1 == n || sum_pair == nullptr) {  // the last of an odd count; or a set without pairs
+      for (std::ptrdiff_t k = i; k < std::min(i + 2, n); ++k)
+        pairs += write(k, density_detail::query_sum(search, sum_range, src, x[k], y[k], z[k]));
+      continue;
+    }
+    const double u[3] = {x[i], y[i], z[i]}, v[3] = {x[i + 1], y[i + 1], z[i + 1]};
+    pair_sums::Sums su, sv;
+    density_detail::query_pair_sum(search, sum_range, sum_pair, src, u, v, su, sv);
+    pairs += write(i, su) + write(i + 1, sv);
   }
   pairs_ = pairs;
 }

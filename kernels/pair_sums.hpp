@@ -55,11 +55,22 @@ struct SlotRange {
 using RangeFunction = void (*)(const Sources& sources, const SlotRange* ranges, std::size_t range_count, double ux,
                                double uy, double uz, Sums& out) noexcept;
 
-/// One range function per kernel shape, density only or density and gradient.
+/// The sums of two queries u, v (3 coordinates each) over the union of their candidate ranges
+/// (sorted, disjoint): each candidate is loaded once and tested against both, and each query
+/// keeps exactly the pairs in its own support — the same pairs as two single calls, summed in
+/// the order of the union's slots.
+using PairRangeFunction = void (*)(const Sources& sources, const SlotRange* ranges, std::size_t range_count,
+                                   const double* u, const double* v, Sums& out_u, Sums& out_v) noexcept;
+
+/// One range function per kernel shape, density only or density and gradient, for one query
+/// and for two (the pair functions are null where a set takes every query alone).
 struct RangeFunctions {
   RangeFunction cusp_density, cusp_density_gradient;
   RangeFunction spline_density, spline_density_gradient;
   RangeFunction wendland_density, wendland_density_gradient;
+  PairRangeFunction cusp_density_pair, cusp_density_gradient_pair;
+  PairRangeFunction spline_density_pair, spline_density_gradient_pair;
+  PairRangeFunction wendland_density_pair, wendland_density_gradient_pair;
   const char* instruction_set;
 };
 

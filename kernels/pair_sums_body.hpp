@@ -10,7 +10,8 @@
 //
 // Per candidate (pass 1): 4 loads, 3 FMA for u·u_j, |·| and a compare against cos(2h_j) — the
 // mask — then a branch-free compaction of the kept slots (AVX-512: one register compress per 8,
-// masked loads for a range's last vector, four vectors per loop test).
+// masked loads for a range's last vector, four vectors per loop test; and the particle sums
+// take queries in pairs, so the 4 loads of a candidate serve two support tests).
 // Per kept pair (pass 2, lanes all valid): 5 gathered loads ({1/h_j, w_j} side by side), u·u_j
 // again for the sign fold (3 FMA, 2 bit ops), chord (3 FMA + 3 FMA), one packed sqrt;
 // cusp/spline: cos(θ/2) (1 sqrt), asin (degree-12 polynomial by Estrin: 13 FMA/mul on a chain 4
@@ -65,7 +66,7 @@ inline double horizontal_sum(Vec v) noexcept {
 /// asin(t) for t = c/2 ∈ [0, 1/√2] given also cos_half = √(1 − t²), with the fast_math
 /// polynomial. For t > 1/2 the identity asin t = π/4 + asin((t − cos_half)/√2) maps the
 /// argument into [−0.26, 0] — reusing cos_half (needed for sin θ anyway) instead of a third sqrt.
-inline Vec asin_half_chord(Vec t, Vec cos_half) noexcept {
+[[gnu::always_inline]] inline Vec asin_half_chord(Vec t, Vec cos_half) noexcept {
   constexpr double inv_sqrt2 = 0.70710678118654752440;
   constexpr double quarter_pi = 0.78539816339744830962;
   const Mask far = t > 0.5;
@@ -216,51 +217,94 @@ struct KeptBuffer {
     compact(keep, j, idx, count);
   }
   /// Gathers the sources of idx[from, to) into the arrays.
-  void gather(const Sources& src, std::size_t from, std::size_t to) noexcept {
+  [[gnu::always_inline]] void gather(const Sources& src, std::size_t from, std::size_t to) noexcept {
     for (std::size_t k = from; k < to; ++k) {
       const auto s = static_cast<std::size_t>(idx[k]);
       x[k] = src.x[s], y[k] = src.y[s], z[k] = src.z[s];
       inv[k] = src.scale_weight[2 * s], w[k] = src.scale_weight[2 * s + 1];
     }
   }
-  void move_tail(std::size_t from) noexcept {
+  [[gnu::always_inline]] void move_tail(std::size_t from) noexcept {
     for (std::size_t k = from; k < count; ++k) idx[k - from] = idx[k];
     count -= from;
   }
 };
 
+/// One query's side of the sums: its kept buffer, its lane accumulators and pass 2.
 template <class Shape, bool Gradient>
-void accumulate(const Sources& src, const SlotRange* ranges, std::size_t range_count, double ux, double uy,
-                double uz, Sums& out) noexcept {
-  const Vec vx = splat(ux), vy = splat(uy), vz = splat(uz);
+struct QuerySums {
+  Vec ux{}, uy{}, uz{};
   KeptBuffer buf;
   Accumulators acc;
   std::size_t kept = 0;
-  auto evaluate = [&](std::size_t n) {  // pass 2 over buf[0, n), n a multiple of lanes
+
+  void set_query(double x, double y, double z) noexcept { ux = splat(x), uy = splat(y), uz = splat(z); }
+
+  [[gnu::always_inline]] void evaluate(std::size_t n) noexcept {  // pass 2 over buf[0, n), n a multiple of lanes
     for (std::size_t k = 0; k < n; k += lanes)
-      kept_step<Shape, Gradient>(buf.x + k, buf.y + k, buf.z + k, buf.inv + k, buf.w + k, vx, vy, vz, acc);
-  };
-  auto flush_full_vectors = [&] {
+      kept_step<Shape, Gradient>(buf.x + k, buf.y + k, buf.z + k, buf.inv + k, buf.w + k, ux, uy, uz, acc);
+  }
+  [[gnu::always_inline]] void flush_if_full(const Sources& src) noexcept {
+    if (buf.count < batch) return;
     const std::size_t full = buf.count / lanes * lanes;
     buf.gather(src, 0, full);
     evaluate(full);
     kept += full;
     buf.move_tail(full);
-  };
+  }
+  /// The last partial vector (padding lanes carry weight 0 and a finite position, and add
+  /// nothing), then the lanes summed once, in a fixed order.
+  [[gnu::always_inline]] void finish(const Sources& src, Sums& out) noexcept {
+    const std::size_t n = buf.count, padded = (n + lanes - 1) / lanes * lanes;
+    buf.gather(src, 0, n);
+    // One zero vector per array at the end (the buffers have room past any final count): no memset.
+    const Vec zero{};
+    for (double* a : {buf.x, buf.y, buf.z, buf.inv, buf.w}) __builtin_memcpy(a + n, &zero, sizeof zero);
+    evaluate(padded);
+    kept += n;
+    out.psi += horizontal_sum(acc.psi);
+    out.pairs += static_cast<double>(kept);
+    if constexpr (Gradient) {
+      out.tx += horizontal_sum(acc.tx);
+      out.ty += horizontal_sum(acc.ty);
+      out.tz += horizontal_sum(acc.tz);
+      out.radial += horizontal_sum(acc.radial);
+    }
+  }
+};
+
+/// Pass 1 for Q queries at once over the same candidate ranges: each candidate's position and
+/// cos(2h_j) are loaded once and tested against every query, each of which appends its kept
+/// slots to its own buffer (pass 2 then runs per query). Two store neighbours' candidates are
+/// each ~96 % of their union (Watson κ = 50, N = 10³–10⁵), so a pair of queries halves the loads
+/// and the per-range loop overhead of pass 1 for 4 % more support tests.
+template <class Shape, bool Gradient, std::size_t Q>
+[[gnu::always_inline]] inline void filter_ranges(const Sources& src, const SlotRange* ranges, std::size_t range_count,
+                   QuerySums<Shape, Gradient>* (&queries)[Q]) noexcept {
 #if KINSPH_PAIR_LANES == 8
   // AVX-512: one loop per range, the last vector's missing lanes masked off at the load (masked
   // loads cost what plain ones do and never fault), so a range costs one loop exit and no
   // separate remainder branch: ranges are short, and their branches are what mispredicts.
-  const __m512d qx = _mm512_set1_pd(ux), qy = _mm512_set1_pd(uy), qz = _mm512_set1_pd(uz);
+  __m512d qx[Q], qy[Q], qz[Q];
+  for (std::size_t q = 0; q < Q; ++q) {
+    qx[q] = reinterpret_cast<__m512d>(queries[q]->ux);
+    qy[q] = reinterpret_cast<__m512d>(queries[q]->uy);
+    qz[q] = reinterpret_cast<__m512d>(queries[q]->uz);
+  }
   const __m512d two = _mm512_set1_pd(2.0);
   for (std::size_t r = 0; r < range_count; ++r) {
     const std::size_t end = ranges[r].end;
     auto test = [&](std::size_t j, __mmask8 live) {
-      const __m512d d = _mm512_fmadd_pd(
-          qz, _mm512_maskz_loadu_pd(live, src.z + j),
-          _mm512_fmadd_pd(qy, _mm512_maskz_loadu_pd(live, src.y + j), _mm512_mul_pd(qx, _mm512_maskz_loadu_pd(live, src.x + j))));
+      const __m512d x = _mm512_maskz_loadu_pd(live, src.x + j), y = _mm512_maskz_loadu_pd(live, src.y + j),
+                    z = _mm512_maskz_loadu_pd(live, src.z + j);
       const __m512d cs = _mm512_mask_loadu_pd(two, live, src.cos_support + j);
-      buf.append(_mm512_cmp_pd_mask(_mm512_abs_pd(d), cs, _CMP_GT_OQ), j);
+      for (std::size_t q = 0; q < Q; ++q) {
+        const __m512d d = _mm512_fmadd_pd(qz[q], z, _mm512_fmadd_pd(qy[q], y, _mm512_mul_pd(qx[q], x)));
+        queries[q]->buf.append(_mm512_cmp_pd_mask(_mm512_abs_pd(d), cs, _CMP_GT_OQ), j);
+      }
+    };
+    auto flush = [&] {
+      for (std::size_t q = 0; q < Q; ++q) queries[q]->flush_if_full(src);
     };
     std::size_t j = ranges[r].begin;
     for (; j + 4 * lanes <= end; j += 4 * lanes) {  // four vectors per flush test
@@ -268,21 +312,23 @@ void accumulate(const Sources& src, const SlotRange* ranges, std::size_t range_c
       test(j + lanes, 0xFF);
       test(j + 2 * lanes, 0xFF);
       test(j + 3 * lanes, 0xFF);
-      if (buf.count >= batch) flush_full_vectors();
+      flush();
     }
     for (; j < end; j += lanes) {
       const std::size_t left = end - j;
       test(j, static_cast<__mmask8>(left >= lanes ? 0xFFu : (1u << left) - 1u));
-      if (buf.count >= batch) flush_full_vectors();
+      flush();
     }
   }
 #else
+  static_assert(Q == 1, "only the AVX-512 set shares pass 1 between queries (see `functions`)");
+  QuerySums<Shape, Gradient>& qs = *queries[0];
   for (std::size_t r = 0; r < range_count; ++r) {
     const std::size_t end = ranges[r].end;
     std::size_t j = ranges[r].begin;
     for (; j + lanes <= end; j += lanes) {
-      buf.append(support_mask(src.x + j, src.y + j, src.z + j, src.cos_support + j, vx, vy, vz), j);
-      if (buf.count >= batch) flush_full_vectors();
+      qs.buf.append(support_mask(src.x + j, src.y + j, src.z + j, src.cos_support + j, qs.ux, qs.uy, qs.uz), j);
+      qs.flush_if_full(src);
     }
     if (j < end) {
       // The remainder: lanes past the range never pass (cos_support = 2 > |d|), with the same
@@ -295,31 +341,54 @@ void accumulate(const Sources& src, const SlotRange* ranges, std::size_t range_c
         pz[l] = real ? src.z[j + l] : 0.0;
         pcs[l] = real ? src.cos_support[j + l] : 2.0;
       }
-      buf.append(support_mask(px, py, pz, pcs, vx, vy, vz), j);
-      if (buf.count >= batch) flush_full_vectors();
+      qs.buf.append(support_mask(px, py, pz, pcs, qs.ux, qs.uy, qs.uz), j);
+      qs.flush_if_full(src);
     }
   }
 #endif
-  // The last partial vector: padding lanes carry weight 0 (and a finite position) and add nothing.
-  const std::size_t n = buf.count, padded = (n + lanes - 1) / lanes * lanes;
-  buf.gather(src, 0, n);
-  // One zero vector per array at the end (the buffers have room past any final count): no memset.
-  const Vec zero{};
-  for (double* a : {buf.x, buf.y, buf.z, buf.inv, buf.w}) __builtin_memcpy(a + n, &zero, sizeof zero);
-  evaluate(padded);
-  kept += n;
-  out.psi += horizontal_sum(acc.psi);
-  out.pairs += static_cast<double>(kept);
-  if constexpr (Gradient) {
-    out.tx += horizontal_sum(acc.tx);
-    out.ty += horizontal_sum(acc.ty);
-    out.tz += horizontal_sum(acc.tz);
-    out.radial += horizontal_sum(acc.radial);
-  }
 }
 
+template <class Shape, bool Gradient>
+void accumulate(const Sources& src, const SlotRange* ranges, std::size_t range_count, double ux, double uy,
+                double uz, Sums& out) noexcept {
+  QuerySums<Shape, Gradient> a;
+  a.set_query(ux, uy, uz);
+  QuerySums<Shape, Gradient>* queries[1] = {&a};
+  filter_ranges(src, ranges, range_count, queries);
+  a.finish(src, out);
+}
+
+template <class Shape, bool Gradient>
+void accumulate_pair(const Sources& src, const SlotRange* ranges, std::size_t range_count, const double* u,
+                     const double* v, Sums& out_u, Sums& out_v) noexcept {
+  // Two named locals, not an array: a version over an array of queries (with a k-way merge of
+  // their ranges) measured no faster than single queries at N = 10⁴ for two of them, and 1.6×
+  // slower for four.
+  QuerySums<Shape, Gradient> a, b;
+  a.set_query(u[0], u[1], u[2]);
+  b.set_query(v[0], v[1], v[2]);
+  QuerySums<Shape, Gradient>* queries[2] = {&a, &b};
+  filter_ranges(src, ranges, range_count, queries);
+  a.finish(src, out_u);
+  b.finish(src, out_v);
+}
+
+#if KINSPH_PAIR_LANES == 8
 inline constexpr RangeFunctions functions = {
-    &accumulate<CuspShape, false>,     &accumulate<CuspShape, true>,     &accumulate<SplineShape, false>,
-    &accumulate<SplineShape, true>,    &accumulate<WendlandShape, false>, &accumulate<WendlandShape, true>,
+    &accumulate<CuspShape, false>,          &accumulate<CuspShape, true>,
+    &accumulate<SplineShape, false>,        &accumulate<SplineShape, true>,
+    &accumulate<WendlandShape, false>,      &accumulate<WendlandShape, true>,
+    &accumulate_pair<CuspShape, false>,     &accumulate_pair<CuspShape, true>,
+    &accumulate_pair<SplineShape, false>,   &accumulate_pair<SplineShape, true>,
+    &accumulate_pair<WendlandShape, false>, &accumulate_pair<WendlandShape, true>,
     nullptr,
 };
+#else
+// With 2 or 4 lanes pass 2 dominates, and sharing pass 1 measured 11–13 % slower (SSE2, N = 10³
+// and 10⁴): these sets take every query alone.
+inline constexpr RangeFunctions functions = {
+    &accumulate<CuspShape, false>,   &accumulate<CuspShape, true>,     &accumulate<SplineShape, false>,
+    &accumulate<SplineShape, true>,  &accumulate<WendlandShape, false>, &accumulate<WendlandShape, true>,
+    nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
+};
+#endif

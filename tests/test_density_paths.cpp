@@ -103,6 +103,37 @@ TEST_CASE("every instruction set this CPU runs agrees with the baseline (SSE2) t
   CHECK_THROWS_AS(est.use_instruction_set("neon"), InvalidArgument);
 }
 
+// The particle sums take queries in pairs through one support pass over the union of their
+// ranges; the point sums take them one by one. Same estimator, same search, every instruction
+// set: the same pairs (the count exactly) and the same values to rounding. N is odd, so the
+// last particle goes down the single path as well.
+TEST_CASE("queries summed in pairs match queries summed one by one") {
+  for (KernelKind kind : all_kinds) {
+    const std::string kind_name = to_string(kind);
+    CAPTURE(kind_name);
+    for (const char* isa : {"sse2", "avx2", "avx512"}) {
+      if (pair_sums::find_range_functions(isa) == nullptr) continue;
+      CAPTURE(std::string(isa));
+      ParticleStore paired = mixed_state(3001, 16);
+      CellListSearch search;
+      search.build(paired);
+      DensityEstimator est(kind);
+      est.use_instruction_set(isa);
+      est.prepare(paired);
+      est.density_and_gradient(search, paired);
+      const std::uint64_t paired_pairs = est.pair_evaluations();
+      std::vector<Eigen::Vector3d> points(paired.size()), gradient(paired.size());
+      for (std::size_t i = 0; i < paired.size(); ++i) points[i] = {paired.x[i], paired.y[i], paired.z[i]};
+      ParticleStore single = paired;
+      est.density_and_gradient_at(search, single, points, single.psi, gradient);
+      for (std::size_t i = 0; i < single.size(); ++i)
+        single.gx[i] = gradient[i].x(), single.gy[i] = gradient[i].y(), single.gz[i] = gradient[i].z();
+      CHECK(est.pair_evaluations() == paired_pairs);
+      check_close(single, paired, 0.05);
+    }
+  }
+}
+
 TEST_CASE("1 and 2 threads give bitwise identical results") {
   for (KernelKind kind : all_kinds) {
     const std::string kind_name = to_string(kind);
