@@ -60,29 +60,15 @@ pair_sums::Sources DensityEstimator::sources_for(const ParticleStore& store) con
   return {store.x.data(), store.y.data(), store.z.data(), store.cos_support.data(), scale_weight_.data()};
 }
 
-pair_sums::RangeFunction DensityEstimator::range_function(bool gradient) const noexcept {
-  const pair_sums::RangeFunctions& f = *functions_;
+const pair_sums::ShapeFunctions& DensityEstimator::shape_functions() const noexcept {
   switch (kind_) {
     case KernelKind::spline:
-      return gradient ? f.spline_density_gradient : f.spline_density;
+      return functions_->spline;
     case KernelKind::wendland:
-      return gradient ? f.wendland_density_gradient : f.wendland_density;
+      return functions_->wendland;
     case KernelKind::cusp:
     default:
-      return gradient ? f.cusp_density_gradient : f.cusp_density;
-  }
-}
-
-pair_sums::PairRangeFunction DensityEstimator::pair_range_function(bool gradient) const noexcept {
-  const pair_sums::RangeFunctions& f = *functions_;
-  switch (kind_) {
-    case KernelKind::spline:
-      return gradient ? f.spline_density_gradient_pair : f.spline_density_pair;
-    case KernelKind::wendland:
-      return gradient ? f.wendland_density_gradient_pair : f.wendland_density_pair;
-    case KernelKind::cusp:
-    default:
-      return gradient ? f.cusp_density_gradient_pair : f.cusp_density_pair;
+      return functions_->cusp;
   }
 }
 

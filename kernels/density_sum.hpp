@@ -75,8 +75,7 @@ class DensityEstimator {
 
  private:
   pair_sums::Sources sources_for(const ParticleStore& store) const;
-  pair_sums::RangeFunction range_function(bool gradient) const noexcept;
-  pair_sums::PairRangeFunction pair_range_function(bool gradient) const noexcept;
+  const pair_sums::ShapeFunctions& shape_functions() const noexcept;  // of this estimator's kernel
 
   template <bool Gradient, class Search>
   void run_at_particles(const Search& search, ParticleStore& store) const;
@@ -152,8 +151,9 @@ void query_pair_sum(const Search& search, pair_sums::RangeFunction sum_range, pa
 template <bool Gradient, class Search>
 void DensityEstimator::run_at_particles(const Search& search, ParticleStore& store) const {
   const pair_sums::Sources src = sources_for(store);
-  const pair_sums::RangeFunction sum_range = range_function(Gradient);
-  const pair_sums::PairRangeFunction sum_pair = pair_range_function(Gradient);
+  const pair_sums::ShapeFunctions& f = shape_functions();
+  const pair_sums::RangeFunction sum_range = Gradient ? f.density_gradient : f.density;
+  const pair_sums::PairRangeFunction sum_pair = Gradient ? f.density_gradient_pair : f.density_pair;
   const auto n = static_cast<std::ptrdiff_t>(store.size());
   const double* x = store.x.data();
   const double* y = store.y.data();
@@ -204,7 +204,8 @@ void DensityEstimator::run_at_points(const Search& search, const ParticleStore& 
   for (const auto& p : points)
     if (!(std::abs(p.squaredNorm() - 1.0) < 1e-12)) throw_invalid("points", p.norm(), "unit vectors (|p| = 1)");
   const pair_sums::Sources src = sources_for(store);
-  const pair_sums::RangeFunction sum_range = range_function(Gradient);
+  const pair_sums::ShapeFunctions& f = shape_functions();
+  const pair_sums::RangeFunction sum_range = Gradient ? f.density_gradient : f.density;
   const auto n = static_cast<std::ptrdiff_t>(points.size());
   std::uint64_t pairs = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)

@@ -62,15 +62,16 @@ using RangeFunction = void (*)(const Sources& sources, const SlotRange* ranges, 
 using PairRangeFunction = void (*)(const Sources& sources, const SlotRange* ranges, std::size_t range_count,
                                    const double* u, const double* v, Sums& out_u, Sums& out_v) noexcept;
 
-/// One range function per kernel shape, density only or density and gradient, for one query
-/// and for two (the pair functions are null where a set takes every query alone).
+/// The sums of one kernel shape: density only or density and gradient, for one query and for
+/// two (the pair functions are null where a set takes every query alone).
+struct ShapeFunctions {
+  RangeFunction density, density_gradient;
+  PairRangeFunction density_pair, density_gradient_pair;
+};
+
+/// One instruction set's sums, per kernel shape.
 struct RangeFunctions {
-  RangeFunction cusp_density, cusp_density_gradient;
-  RangeFunction spline_density, spline_density_gradient;
-  RangeFunction wendland_density, wendland_density_gradient;
-  PairRangeFunction cusp_density_pair, cusp_density_gradient_pair;
-  PairRangeFunction spline_density_pair, spline_density_gradient_pair;
-  PairRangeFunction wendland_density_pair, wendland_density_gradient_pair;
+  ShapeFunctions cusp, spline, wendland;
   const char* instruction_set;
 };
 

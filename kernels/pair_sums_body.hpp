@@ -373,22 +373,17 @@ void accumulate_pair(const Sources& src, const SlotRange* ranges, std::size_t ra
   b.finish(src, out_v);
 }
 
+template <class Shape>
+constexpr ShapeFunctions shape_functions() {
 #if KINSPH_PAIR_LANES == 8
-inline constexpr RangeFunctions functions = {
-    &accumulate<CuspShape, false>,          &accumulate<CuspShape, true>,
-    &accumulate<SplineShape, false>,        &accumulate<SplineShape, true>,
-    &accumulate<WendlandShape, false>,      &accumulate<WendlandShape, true>,
-    &accumulate_pair<CuspShape, false>,     &accumulate_pair<CuspShape, true>,
-    &accumulate_pair<SplineShape, false>,   &accumulate_pair<SplineShape, true>,
-    &accumulate_pair<WendlandShape, false>, &accumulate_pair<WendlandShape, true>,
-    nullptr,
-};
+  return {&accumulate<Shape, false>, &accumulate<Shape, true>, &accumulate_pair<Shape, false>,
+          &accumulate_pair<Shape, true>};
 #else
-// With 2 or 4 lanes pass 2 dominates, and sharing pass 1 measured 11–13 % slower (SSE2, N = 10³
-// and 10⁴): these sets take every query alone.
-inline constexpr RangeFunctions functions = {
-    &accumulate<CuspShape, false>,   &accumulate<CuspShape, true>,     &accumulate<SplineShape, false>,
-    &accumulate<SplineShape, true>,  &accumulate<WendlandShape, false>, &accumulate<WendlandShape, true>,
-    nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
-};
+  // With 2 or 4 lanes pass 2 dominates, and sharing pass 1 measured 11–13 % slower (SSE2,
+  // N = 10³ and 10⁴): these sets take every query alone.
+  return {&accumulate<Shape, false>, &accumulate<Shape, true>, nullptr, nullptr};
 #endif
+}
+
+inline constexpr RangeFunctions functions = {shape_functions<CuspShape>(), shape_functions<SplineShape>(),
+                                             shape_functions<WendlandShape>(), nullptr};
