@@ -114,9 +114,10 @@ pair_sums::Sums query_sum(const Search& search, pair_sums::RangeFunction sum_ran
 }
 
 /// The sums of two queries (neighbours in the store, so nearly the same candidates) through one
-/// pass over the union of their ranges. Each search names a query's ranges sorted and disjoint,
-/// so the union is one linear merge. A query with more ranges than fit (none measured) takes the
-/// single path instead.
+/// pass over the union of their ranges. The library's searches name a query's ranges sorted and
+/// disjoint, so the union is one linear merge. A query whose ranges are not (another search), or
+/// that has more than fit (none measured), sends both queries down the single path instead: a
+/// candidate in two overlapping ranges would otherwise count twice.
 template <class Search>
 void query_pair_sum(const Search& search, pair_sums::RangeFunction sum_range, pair_sums::PairRangeFunction sum_pair,
                     const pair_sums::Sources& src, const double* u, const double* v, pair_sums::Sums& su,
@@ -124,16 +125,16 @@ void query_pair_sum(const Search& search, pair_sums::RangeFunction sum_range, pa
   constexpr std::size_t capacity = 64;
   pair_sums::SlotRange a[capacity]{}, b[capacity]{}, merged[2 * capacity]{};
   std::size_t na = 0, nb = 0;
-  bool overflow = false;
+  bool single = false;
   auto collect = [&](const double* q, pair_sums::SlotRange* out, std::size_t& n) {
     search.for_each_candidate_range(q[0], q[1], q[2], [&](std::size_t begin, std::size_t end) {
-      if (n == capacity) overflow = true;
+      if (n == capacity || (n > 0 && begin < out[n - 1].end)) single = true;
       else out[n++] = {begin, end};
     });
   };
   collect(u, a, na);
   collect(v, b, nb);
-  if (overflow) {
+  if (single) {
     su = query_sum(search, sum_range, src, u[0], u[1], u[2]);
     sv = query_sum(search, sum_range, src, v[0], v[1], v[2]);
     return;
@@ -174,9 +175,9 @@ void DensityEstimator::run_at_particles(const Search& search, ParticleStore& sto
     return static_cast<std::uint64_t>(s.pairs);
   };
   // Queries go in fixed pairs (2m, 2m + 1) — store neighbours, so after a search's build mostly
-  // of one cell — that share one pass 1 (pair_sums.hpp, AVX-512); the pairing depends on the index alone,
-  // never on the thread. Dynamic chunks: neighbour counts vary a lot across a nematic state.
-  // Integer pair counts make the only cross-thread reduction order-independent.
+  // of one cell — that share one pass 1 (pair_sums.hpp, AVX-512). The pairing depends on the
+  // index alone, never on the thread. Dynamic chunks: neighbour counts vary a lot across a
+  // nematic state. Integer pair counts make the only cross-thread reduction order-independent.
   const std::ptrdiff_t query_pairs = (n + 1) / 2;
 #pragma omp parallel for schedule(dynamic, 32) reduction(+ : pairs)
   for (std::ptrdiff_t m = 0; m < query_pairs; ++m) {

@@ -134,6 +134,34 @@ TEST_CASE("queries summed in pairs match queries summed one by one") {
   }
 }
 
+// A search is free to name a query's ranges in any order: one that names the upper half of the
+// store before the lower half must not lose or double any pair on the paired path.
+struct HalvesReversed {
+  std::size_t n = 0;
+  void build(ParticleStore& store) { n = store.size(); }
+  template <class F>
+  void for_each_candidate_range(double, double, double, F&& f) const {
+    f(n / 2, n);
+    f(std::size_t{0}, n / 2);
+  }
+};
+
+TEST_CASE("ranges out of order take the single path and keep every pair") {
+  ParticleStore whole = mixed_state(2001, 17);
+  ParticleStore halves = whole;
+  test::AllPairsSearch all;
+  all.build(whole);
+  HalvesReversed reversed;
+  reversed.build(halves);
+  DensityEstimator est(KernelKind::cusp);
+  est.prepare(whole);
+  est.density_and_gradient(all, whole);
+  const std::uint64_t pairs = est.pair_evaluations();
+  est.density_and_gradient(reversed, halves);
+  CHECK(est.pair_evaluations() == pairs);
+  check_close(whole, halves, 0.05);
+}
+
 TEST_CASE("1 and 2 threads give bitwise identical results") {
   for (KernelKind kind : all_kinds) {
     const std::string kind_name = to_string(kind);
