@@ -3,7 +3,6 @@
 #include <omp.h>
 
 #include <cmath>
-#include <iterator>
 #include <numeric>
 
 #include "core/errors.hpp"
@@ -33,9 +32,8 @@ void permute(AlignedVector<T>& a, std::span<const std::uint32_t> order, AlignedV
 }  // namespace
 
 void ParticleStore::resize(std::size_t n) {
-  for (auto* a : {&x, &y, &z, &h, &psi, &gx, &gy, &gz, &vx, &vy, &vz, &x0, &y0, &z0}) a->resize(n, 0.0);
   // A particle without a width yet has h = 0, whose support cos(0) = 1 reaches nothing.
-  cos_support.resize(n, 1.0);
+  for (auto* a : double_arrays()) a->resize(n, a == &cos_support ? 1.0 : 0.0);
   const std::size_t old = id.size();
   id.resize(n);
   for (std::size_t k = old; k < n; ++k) id[k] = static_cast<std::uint32_t>(k);
@@ -48,9 +46,8 @@ void ParticleStore::reorder(std::span<const std::uint32_t> order) {
     if (k >= size() || seen[k]) throw_invalid("order", k, "a permutation of 0..N-1");
     seen[k] = 1;
   }
-  AlignedVector<double>* const arrays[] = {&x,  &y,  &z,  &h,  &cos_support, &psi, &gx, &gy,
-                                           &gz, &vx, &vy, &vz, &x0,          &y0,  &z0};
-  constexpr int array_count = static_cast<int>(std::size(arrays));
+  const auto arrays = double_arrays();
+  constexpr int array_count = static_cast<int>(double_array_count);
   const bool threads = size() >= light_loop_parallel_from && omp_get_max_threads() > 1;
   if (threads && size() < array_parallel_below) {
 #pragma omp parallel

@@ -2,6 +2,7 @@
 // Structure-of-arrays particle store. Every array is contiguous and 64-byte aligned so that
 // kernel sums stream through x, y, z, ... with unit stride. Ghosts (antipodes, paper §5.3) are
 // implicit: -u_j with width h_j is never stored.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -31,7 +32,7 @@ class ParticleStore {
 
   /// Bytes held per particle by the store's arrays (for memory reports).
   static constexpr std::size_t bytes_per_particle() noexcept {
-    return 15 * sizeof(double) + sizeof(std::uint32_t);
+    return double_array_count * sizeof(double) + sizeof(std::uint32_t);
   }
 
   // Positions on the unit sphere.
@@ -45,6 +46,13 @@ class ParticleStore {
   AlignedVector<double> x0, y0, z0;
   // Stable identity of each particle (moves with reorder), so trajectories can be followed.
   AlignedVector<std::uint32_t> id;
+
+ private:
+  static constexpr std::size_t double_array_count = 15;
+  /// Every per-particle double array above, the one list that resize and reorder walk.
+  std::array<AlignedVector<double>*, double_array_count> double_arrays() noexcept {
+    return {&x, &y, &z, &h, &cos_support, &psi, &gx, &gy, &gz, &vx, &vy, &vz, &x0, &y0, &z0};
+  }
 };
 
 }  // namespace kinsph
