@@ -110,3 +110,79 @@ TEST_CASE("shear_regime tells tumbling, wagging and aligning directors apart") {
   CHECK(shear_regime(t, settle, 0) == "aligning");
   CHECK(shear_regime(t, align, 100) == "unknown");
 }
+
+TEST_CASE("parabola_vertex is exact for a parabola, even at late, closely spaced times") {
+  // y = 2 − 3 (x − 1000.123)² through x = 1000, 1000.1, 1000.2: the vertex comes back to the
+  // rounding of the inputs (ulp(1000) ≈ 1.1e-13); x² = 10⁶ would cost six digits here.
+  auto y = [](double x) { return 2 - 3 * (x - 1000.123) * (x - 1000.123); };
+  const ParabolaVertex v = parabola_vertex(1000.0, y(1000.0), 1000.1, y(1000.1), 1000.2, y(1000.2));
+  CHECK(v.x == doctest::Approx(1000.123).epsilon(1e-14));
+  CHECK(v.curvature == doctest::Approx(-3).epsilon(1e-9));
+}
+
+TEST_CASE("interpolated_maxima finds the peaks of parabolic arcs exactly, and only after t_from") {
+  // A periodic chain of parabolic arcs, peaks at 0.31 + 0.637 m: the 3-point parabola through any
+  // peak sample and its neighbours lies on one arc (spacing 0.05 ≪ half a period), so each peak
+  // is exact to rounding, and so is the period.
+  const double period = 0.637, phase = 0.31;
+  std::vector<double> t, y;
+  for (int k = 0; k <= 200; ++k) {
+    t.push_back(0.05 * k);
+    const double s = std::remainder(t.back() - phase, period);  // offset from the nearest peak
+    y.push_back(1 - s * s);
+  }
+  const std::vector<double> m = interpolated_maxima(t, y, 0.5);
+  REQUIRE(m.size() == 15);  // peaks at 0.947 … 9.865; the one at 0.31 lies before t_from
+  for (std::size_t i = 0; i < m.size(); ++i) CHECK(m[i] == doctest::Approx(phase + period * (i + 1)).epsilon(1e-13));
+  CHECK(mean_period(m) == doctest::Approx(period).epsilon(1e-13));
+  CHECK(interpolated_maxima(t, y, 0.0).size() == 16);
+  CHECK(mean_period({}) == 0.0);
+  CHECK(mean_period({1.5}) == 0.0);
+  CHECK_THROWS_AS(interpolated_maxima({0.0, 0.1, 0.1}, {0.0, 1.0, 0.0}, 0.0), InvalidArgument);
+  CHECK_THROWS_AS(interpolated_maxima({0.0, 0.1}, {0.0}, 0.0), InvalidArgument);
+}
+
+namespace {
+
+// Largest error of the interpolated maxima of y(t) = cos ωt + b cos(2ωt + 0.7) sampled every h
+// over 40 time units, against the true maxima (Newton on y' from each estimate), and the
+// leading-term bound of the error, |y'''/y''| h²/6 (symmetric peaks, b = 0: ω² h³/12).
+struct PeakError {
+  double error = 0, bound = 0;
+};
+
+PeakError peak_error(double h, double b) {
+  const double w = 2 * std::numbers::pi / 0.637;
+  auto d1 = [&](double x) { return -w * std::sin(w * x) - 2 * b * w * std::sin(2 * w * x + 0.7); };
+  auto d2 = [&](double x) { return -w * w * std::cos(w * x) - 4 * b * w * w * std::cos(2 * w * x + 0.7); };
+  auto d3 = [&](double x) { return w * w * w * std::sin(w * x) + 8 * b * w * w * w * std::sin(2 * w * x + 0.7); };
+  std::vector<double> t, y;
+  for (int k = 0; k * h <= 40; ++k) {
+    t.push_back(k * h);
+    y.push_back(std::cos(w * t.back()) + b * std::cos(2 * w * t.back() + 0.7));
+  }
+  PeakError out;
+  for (const double m : interpolated_maxima(t, y, 0.0)) {
+    double p = m;
+    for (int it = 0; it < 30; ++it) p -= d1(p) / d2(p);
+    out.error = std::max(out.error, std::abs(m - p));
+    out.bound = b == 0 ? w * w * h * h * h / 12 : std::max(out.bound, std::abs(d3(p) / d2(p)) * h * h / 6);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("interpolated_maxima is second order in the spacing, third order for symmetric peaks") {
+  // Leading terms (Taylor about the peak, middle sample at offset d, |d| ≤ h/2): the vertex errs
+  // by −(y'''/y'')(h²/6 − d²/2) in general and by d (y''''/y'')(d²/3 + h²/12) ≤ ω² h³/12 when
+  // y''' = 0 at the peak. The remainder is one order higher: ~1 % of the bound at h = 1/160.
+  const PeakError coarse = peak_error(0.0125, 0.3), fine = peak_error(0.00625, 0.3);
+  CAPTURE(coarse.error);
+  CAPTURE(fine.error);
+  CHECK(std::log2(coarse.error / fine.error) == doctest::Approx(2).epsilon(0.1));
+  CHECK(fine.error <= 1.05 * fine.bound);
+  const PeakError sym_coarse = peak_error(0.0125, 0.0), sym_fine = peak_error(0.00625, 0.0);
+  CHECK(std::log2(sym_coarse.error / sym_fine.error) == doctest::Approx(3).epsilon(0.1));
+  CHECK(sym_fine.error <= sym_fine.bound);
+}

@@ -1,5 +1,7 @@
 // kinsph compare: one case run by a method (SPH or BD) and by the spectral oracle on the same
 // output times; prints the error in S and in ⟨uu⟩ over the trajectory and writes both side by side.
+// For an oscillating ⟨uu⟩_xx (wagging in shear) it also prints both periods: there the error over
+// a long run is mostly phase drift, and the period says how fast it accumulates.
 #include <omp.h>
 
 #include <cmath>
@@ -8,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "tools/commands.hpp"
+#include "tools/reproduce_regime.hpp"
 #include "tools/run_output.hpp"
 #include "tools/solver_factory.hpp"
 
@@ -48,7 +51,7 @@ ErrorStats stats(const std::vector<double>& t, const std::vector<double>& e, dou
 
 int compare_command(int argc, char** argv) {
   auto names = solver_option_names();
-  names.insert({"oracle-L", "oracle-tol", "from"});
+  names.insert({"oracle-L", "oracle-tol", "from", "period-from"});
   names.erase("L");
   Options o(names, {"quiet"});
   o.parse(argc, argv, 2);
@@ -58,6 +61,8 @@ int compare_command(int argc, char** argv) {
   const double t_end = o.real("t-end", 10, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
   const double every = o.real("every", 0.1, 0.0, 1e9, true, false, "a finite number in (0, 1e9]");
   const double from = o.real("from", 0.0, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
+  // The start-up (⟨uu⟩_xx falls from 1/3 in the first tenth of a time unit) is not an oscillation.
+  const double period_from = o.real("period-from", 0.5, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
   const DoiModel model = make_model(o);
 
   // The oracle: same model and start; isotropic means exactly 1/(4π), nematic-* the exact
@@ -77,11 +82,18 @@ int compare_command(int argc, char** argv) {
   run_observed(*solver, t_end, every, a);
   run_observed(*oracle, t_end, every, b);
 
-  std::vector<double> dS(a.t.size()), duu(a.t.size());
+  std::vector<double> dS(a.t.size()), duu(a.t.size()), dxx(a.t.size()), xx(a.t.size()), xx_oracle(a.t.size());
   for (std::size_t k = 0; k < a.t.size(); ++k) {
     dS[k] = scalar_order_parameter(a.uu[k]) - scalar_order_parameter(b.uu[k]);
     duu[k] = (a.uu[k] - b.uu[k]).norm();
+    xx[k] = a.uu[k](0, 0);
+    xx_oracle[k] = b.uu[k](0, 0);
+    dxx[k] = xx[k] - xx_oracle[k];
   }
+  const std::vector<double> maxima = interpolated_maxima(a.t, xx, period_from);
+  const std::vector<double> maxima_oracle = interpolated_maxima(b.t, xx_oracle, period_from);
+  const double period = mean_period(maxima), period_oracle = mean_period(maxima_oracle);
+  const bool oscillates = period > 0 && period_oracle > 0;
   if (o.given("out")) {
     std::ofstream out(o.text("out", ""));
     if (!out) throw UsageError{"option --out: cannot open '" + o.text("out", "") + "' for writing"};
@@ -99,7 +111,7 @@ int compare_command(int argc, char** argv) {
       out << '\n';
     }
   }
-  const ErrorStats eS = stats(a.t, dS, from), eU = stats(a.t, duu, from);
+  const ErrorStats eS = stats(a.t, dS, from), eU = stats(a.t, duu, from), eX = stats(a.t, dxx, from);
   const double S_oracle_final = scalar_order_parameter(b.uu.back());
   if (o.given("summary")) {
     RunSummary s;
@@ -112,7 +124,14 @@ int compare_command(int argc, char** argv) {
     s.parameters = resolved_parameters(o);
     s.extra = {{"S_oracle_final", S_oracle_final}, {"S_error_max", eS.max},   {"S_error_rms", eS.rms},
                {"S_error_final", eS.final},         {"uu_error_max", eU.max}, {"uu_error_rms", eU.rms},
-               {"uu_error_final", eU.final},        {"from", from}};
+               {"uu_error_final", eU.final},        {"uu_xx_error_max", eX.max}, {"from", from}};
+    if (oscillates) {
+      s.extra["period"] = period;
+      s.extra["period_oracle"] = period_oracle;
+      s.extra["period_maxima"] = static_cast<double>(maxima.size());
+      s.extra["period_maxima_oracle"] = static_cast<double>(maxima_oracle.size());
+      s.extra["period_from"] = period_from;
+    }
     write_summary_json(o.text("summary", ""), s);
   }
   if (!o.flag("quiet")) {
@@ -121,6 +140,12 @@ int compare_command(int argc, char** argv) {
     std::printf("  S error        max %.3e  rms %.3e  final %.3e  (final S %.6f vs %.6f)\n", eS.max, eS.rms, eS.final,
                 scalar_order_parameter(a.uu.back()), S_oracle_final);
     std::printf("  <uu> error (F) max %.3e  rms %.3e  final %.3e\n", eU.max, eU.rms, eU.final);
+    // 1/3 is where <uu>_xx starts (isotropic) and the scale its plots are read on.
+    std::printf("  <uu>_xx error  max %.3e  (%.1f%% of 1/3)\n", eX.max, 300.0 * eX.max);
+    if (oscillates)
+      std::printf("  <uu>_xx period %.5f vs %.5f (%+.3f%%) from %zu and %zu maxima after t = %g\n", period,
+                  period_oracle, 100.0 * (period / period_oracle - 1.0), maxima.size(), maxima_oracle.size(),
+                  period_from);
   }
   return 0;
 }

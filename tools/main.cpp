@@ -21,7 +21,7 @@ const char* kUsage =
     "             [--checkpoint FILE [--checkpoint-every T]] [--restart FILE [--t-end T]]\n"
     "             [--L 24] [--perturb EPS] [--threads N] [--out run.csv] [--summary run.json] [--quiet]\n"
     "  kinsph exact --U 7.5 --Pe 2 [--profile psi.csv] [--points 361]\n"
-    "  kinsph compare [run options, --method sph|bd] [--oracle-L 32] [--oracle-tol 1e-10] [--from T]\n"
+    "  kinsph compare [run options, --method sph|bd] [--oracle-L 32] [--oracle-tol 1e-10] [--from T] [--period-from 0.5]\n"
     "                 [--out side-by-side.csv] [--summary errors.json]\n"
     "  kinsph reproduce fig4|fig5|...|fig12|all [--out-dir DIR] [--threads N]   (the paper's figures: CSV + PNG)\n"
     "  kinsph converge [run options] [--quantity S|uu_xx|uu_xy|...] [--target 0.005] [--max-N 20000]\n"

@@ -29,13 +29,19 @@ double optimal_width(std::span<const double> H, std::span<const double> S, doubl
     if (std::abs(S[k] - S_exact) < std::abs(S[best] - S_exact)) best = k;
   if (best == 0 || best == n - 1) return H[best];
   // Vertex of the parabola through the three points (H, |S − S_exact|).
-  const double x0 = H[best - 1], x1 = H[best], x2 = H[best + 1];
-  const double y0 = std::abs(S[best - 1] - S_exact), y1 = std::abs(S[best] - S_exact), y2 = std::abs(S[best + 1] - S_exact);
-  const double d = (x0 - x1) * (x0 - x2) * (x1 - x2);
-  const double A = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
-  const double B = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
-  if (!(A > 0)) return x1;
-  return std::clamp(-B / (2 * A), x0, x2);
+  const ParabolaVertex v = parabola_vertex(H[best - 1], std::abs(S[best - 1] - S_exact), H[best],
+                                           std::abs(S[best] - S_exact), H[best + 1], std::abs(S[best + 1] - S_exact));
+  if (!(v.curvature > 0)) return H[best];
+  return std::clamp(v.x, H[best - 1], H[best + 1]);
+}
+
+ParabolaVertex parabola_vertex(double x0, double y0, double x1, double y1, double x2, double y2) {
+  // y = y1 + b s + a s², s = x − x1: two equations from the outer points.
+  const double s0 = x0 - x1, s2 = x2 - x1;
+  const double d0 = (y0 - y1) / s0, d2 = (y2 - y1) / s2;  // a s + b at s0 and s2
+  const double a = (d2 - d0) / (s2 - s0);
+  const double b = d0 - a * s0;
+  return {a != 0 ? x1 - b / (2 * a) : x1, a};
 }
 
 PowerLaw fit_power_law(std::span<const double> N, std::span<const double> H) {

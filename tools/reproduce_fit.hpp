@@ -6,6 +6,14 @@
 
 namespace kinsph::cli {
 
+/// The parabola through three points with distinct x: its vertex and its curvature (the
+/// coefficient of x²; negative for a maximum). Computed about x1, so that points far from 0 but
+/// close together (times late in a run) lose no digits to x².
+struct ParabolaVertex {
+  double x = 0, curvature = 0;
+};
+ParabolaVertex parabola_vertex(double x0, double y0, double x1, double y1, double x2, double y2);
+
 /// The width at which the steady S(H) meets the exact value: the first sign change of
 /// S(H) − S_exact on the grid, linearly interpolated (the curve is smooth in H, and near the
 /// root linear interpolation errs by O(ΔH²)). Without a sign change, the grid point of least

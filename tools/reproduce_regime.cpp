@@ -3,7 +3,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/errors.hpp"
 #include "core/order_parameter.hpp"
+#include "tools/reproduce_fit.hpp"
 
 namespace kinsph::cli {
 
@@ -53,6 +55,25 @@ std::string shear_regime(const std::vector<double>& t, const std::vector<double>
   if (hi - lo >= 180.0) return "tumbling";
   if (reversals >= 2) return "wagging";
   return "aligning";
+}
+
+std::vector<double> interpolated_maxima(const std::vector<double>& t, const std::vector<double>& y, double t_from) {
+  if (t.size() != y.size()) throw_invalid("y", static_cast<double>(y.size()), "one value per time");
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (!(t[k] > t[k - 1])) throw_invalid("t", t[k], "strictly increasing times");
+  std::vector<double> out;
+  for (std::size_t k = 1; k + 1 < t.size(); ++k) {
+    if (!(t[k] > t_from && y[k] > y[k - 1] && y[k] >= y[k + 1])) continue;
+    // A strict rise then no rise makes the parabola concave, with its vertex between the
+    // midpoints of the two intervals: the maxima stay in order.
+    out.push_back(parabola_vertex(t[k - 1], y[k - 1], t[k], y[k], t[k + 1], y[k + 1]).x);
+  }
+  return out;
+}
+
+double mean_period(const std::vector<double>& maxima) {
+  if (maxima.size() < 2) return 0.0;
+  return (maxima.back() - maxima.front()) / static_cast<double>(maxima.size() - 1);
 }
 
 }  // namespace kinsph::cli

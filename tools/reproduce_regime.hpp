@@ -18,4 +18,14 @@ double director_angle_degrees(const Eigen::Matrix3d& uu);
 std::string shear_regime(const std::vector<double>& t, const std::vector<double>& angle_degrees, double t_from,
                          double wag_degrees = 1.0);
 
+/// Times of the maxima of a sampled oscillation after t_from: each sample above the one before
+/// and not below the one after, moved to the vertex of the parabola through it and its two
+/// neighbours. Exact for parabolic peaks; for a smooth peak the error is O(Δt²) in the sample
+/// spacing, O(Δt³) when the peak is symmetric. t must increase strictly.
+std::vector<double> interpolated_maxima(const std::vector<double>& t, const std::vector<double>& y, double t_from);
+
+/// Mean spacing of successive maxima, (last − first)/(count − 1): the period of a steady
+/// oscillation (wagging in shear). 0 with fewer than two maxima.
+double mean_period(const std::vector<double>& maxima);
+
 }  // namespace kinsph::cli
