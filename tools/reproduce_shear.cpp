@@ -105,6 +105,8 @@ ShearResult run_shear_case(FigureContext& ctx, const ShearCase& c, std::size_t s
     departure = std::max(departure, std::abs(m(0, 0) - 1.0 / 3.0));
     scale = std::max(scale, std::abs(m(0, 0)));
   }
+  const double period_oracle =
+      mean_period(interpolated_maxima(out.oracle.t, quantity_series(out.oracle, Quantity::uu_xx), 0.5));
   std::vector<std::vector<double>> cols = {out.oracle.t};
   std::vector<std::string> header = {"t"};
   LinePlot plot{c.name + ".csv", c.name + ".png", c.title, "t  (D_r t)", "<uu>_{xx}", {}, {"set key right top"}};
@@ -135,12 +137,18 @@ ShearResult run_shear_case(FigureContext& ctx, const ShearCase& c, std::size_t s
     const double scale_err = abs_err / scale;
     const double rel_err = max_relative_difference(traj, out.oracle, Quantity::uu_xx);
     const double final_err = std::abs(traj.uu.back()(0, 0) - out.oracle.uu.back()(0, 0)) / std::abs(out.oracle.uu.back()(0, 0));
-    char line[512];
+    // Where both oscillate, the period error says how fast the phase drift that dominates a long
+    // run's error builds up (maxima after the start-up, as `kinsph compare` finds them).
+    const double period = mean_period(interpolated_maxima(traj.t, quantity_series(traj, Quantity::uu_xx), 0.5));
+    char wag[96] = "";
+    if (period > 0 && period_oracle > 0)
+      std::snprintf(wag, sizeof wag, "; <uu>_xx period %+.2f%%", 100 * (period / period_oracle - 1));
+    char line[640];
     std::snprintf(line, sizeof line,
                   "%s %-34s: max |d<uu>_xx| = %.4f = %.2f%% of max <uu>_xx (%.3f); pointwise relative max %.2f%%, final "
-                  "%.2f%%; against the departure from 1/3 (%.3f): %.1f%% [%.1f s]",
+                  "%.2f%%; against the departure from 1/3 (%.3f): %.1f%%%s [%.1f s]",
                   c.name.c_str(), run_label(r).c_str(), abs_err, 100 * scale_err, scale, 100 * rel_err, 100 * final_err,
-                  departure, 100 * abs_err / departure, traj.wall_seconds);
+                  departure, 100 * abs_err / departure, wag, traj.wall_seconds);
     if (gated)
       ctx.check(scale_err <= 0.03, "%s (limit 3%%)", line);
     else
