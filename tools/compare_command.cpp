@@ -61,8 +61,7 @@ int compare_command(int argc, char** argv) {
   const double t_end = o.real("t-end", 10, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
   const double every = o.real("every", 0.1, 0.0, 1e9, true, false, "a finite number in (0, 1e9]");
   const double from = o.real("from", 0.0, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
-  // The start-up (⟨uu⟩_xx falls from 1/3 in the first tenth of a time unit) is not an oscillation.
-  const double period_from = o.real("period-from", 0.5, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
+  const double period_from = o.real("period-from", kPeriodFrom, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
   const DoiModel model = make_model(o);
 
   // The oracle: same model and start; isotropic means exactly 1/(4π), nematic-* the exact

@@ -18,6 +18,10 @@ double director_angle_degrees(const Eigen::Matrix3d& uu);
 std::string shear_regime(const std::vector<double>& t, const std::vector<double>& angle_degrees, double t_from,
                          double wag_degrees = 1.0);
 
+/// Where the maxima of a wagging ⟨uu⟩_xx are counted from: the start-up from isotropy (⟨uu⟩_xx
+/// falls from 1/3 within about 0.1 at Pe = 21) is over by then, and is not an oscillation.
+inline constexpr double kPeriodFrom = 0.5;
+
 /// Times of the maxima of a sampled oscillation after t_from: each sample above the one before
 /// and not below the one after, moved to the vertex of the parabola through it and its two
 /// neighbours. Exact for parabolic peaks; for a smooth peak the error is O(Δt²) in the sample

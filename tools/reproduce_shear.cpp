@@ -106,7 +106,7 @@ ShearResult run_shear_case(FigureContext& ctx, const ShearCase& c, std::size_t s
     scale = std::max(scale, std::abs(m(0, 0)));
   }
   const double period_oracle =
-      mean_period(interpolated_maxima(out.oracle.t, quantity_series(out.oracle, Quantity::uu_xx), 0.5));
+      mean_period(interpolated_maxima(out.oracle.t, quantity_series(out.oracle, Quantity::uu_xx), kPeriodFrom));
   std::vector<std::vector<double>> cols = {out.oracle.t};
   std::vector<std::string> header = {"t"};
   LinePlot plot{c.name + ".csv", c.name + ".png", c.title, "t  (D_r t)", "<uu>_{xx}", {}, {"set key right top"}};
@@ -139,7 +139,7 @@ ShearResult run_shear_case(FigureContext& ctx, const ShearCase& c, std::size_t s
     const double final_err = std::abs(traj.uu.back()(0, 0) - out.oracle.uu.back()(0, 0)) / std::abs(out.oracle.uu.back()(0, 0));
     // Where both oscillate, the period error says how fast the phase drift that dominates a long
     // run's error builds up (maxima after the start-up, as `kinsph compare` finds them).
-    const double period = mean_period(interpolated_maxima(traj.t, quantity_series(traj, Quantity::uu_xx), 0.5));
+    const double period = mean_period(interpolated_maxima(traj.t, quantity_series(traj, Quantity::uu_xx), kPeriodFrom));
     char wag[96] = "";
     if (period > 0 && period_oracle > 0)
       std::snprintf(wag, sizeof wag, "; <uu>_xx period %+.2f%%", 100 * (period / period_oracle - 1));
