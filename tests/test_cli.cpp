@@ -176,7 +176,8 @@ double json_number(const std::string& json, const std::string& name) {
 
 // Sample maxima (above the sample before, not below the one after) of column `col` after t = 0.5,
 // and their mean spacing.
-std::pair<int, double> raw_maxima(const std::vector<std::vector<double>>& rows, std::size_t col) {
+std::pair<int, double> raw_maxima(const kinsph_test::Table& csv, std::size_t col) {
+  const auto& rows = csv.rows;
   std::vector<double> m;
   for (std::size_t k = 1; k + 1 < rows.size(); ++k)
     if (rows[k][0] > 0.5 && rows[k][col] > rows[k - 1][col] && rows[k][col] >= rows[k + 1][col]) m.push_back(rows[k][0]);
@@ -191,29 +192,23 @@ TEST_CASE("kinsph compare reports the wagging period of <uu>_xx beside the oracl
                        "--t-end 4 --oracle-L 24 --out " + csv + " --summary " + json);
   REQUIRE(r.status == 0);
   CHECK(r.out.find("<uu>_xx period") != std::string::npos);
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream ss(line);
-    std::string item;
-    while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
-    rows.push_back(v);
-  }
-  REQUIRE(rows.size() == 41);
-  // Columns: t, S, S_oracle, S_error, uu_error_F, then six of ⟨uu⟩ (xx first) and six of the oracle's.
+  const kinsph_test::Table table = kinsph_test::read_csv(csv);
+  REQUIRE(table.rows.size() == 41);
+  const std::size_t xx = table.column("uu_xx"), xx_oracle = table.column("uu_xx_oracle");
   const std::string summary = slurp(json);
   double uu_xx_error = 0;
-  for (const auto& v : rows) uu_xx_error = std::max(uu_xx_error, std::abs(v[5] - v[11]));
+  for (const auto& v : table.rows) uu_xx_error = std::max(uu_xx_error, std::abs(v[xx] - v[xx_oracle]));
   CHECK(json_number(summary, "uu_xx_error_max") == doctest::Approx(uu_xx_error).epsilon(1e-12));
   // The parabola moves each maximum by less than half the spacing (0.1), so the interpolated
   // period lies within 0.1/(count − 1) of the samples' own.
-  for (const auto& [col, name] : {std::pair{std::size_t{5}, "period"}, std::pair{std::size_t{11}, "period_oracle"}}) {
-    const auto [count, spacing] = raw_maxima(rows, col);
+  struct Series {
+    std::size_t col;
+    const char *period, *count;
+  };
+  for (const Series& c : {Series{xx, "period", "period_maxima"}, Series{xx_oracle, "period_oracle", "period_maxima_oracle"}}) {
+    const auto [count, spacing] = raw_maxima(table, c.col);
     REQUIRE(count >= 3);  // wagging: 5 maxima in (0.5, 4]
-    CHECK(json_number(summary, std::string(name) == "period" ? "period_maxima" : "period_maxima_oracle") == count);
-    CHECK(std::abs(json_number(summary, name) - spacing) <= 0.1 / (count - 1));
+    CHECK(json_number(summary, c.count) == count);
+    CHECK(std::abs(json_number(summary, c.period) - spacing) <= 0.1 / (count - 1));
   }
 }

@@ -26,32 +26,8 @@ using kinsph_test::slurp;
 
 Result run(const std::string& args) { return kinsph_test::run_kinsph(kScratch, args); }
 
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  std::size_t column(const std::string& name) const {
-    for (std::size_t k = 0; k < header.size(); ++k)
-      if (header[k] == name) return k;
-    FAIL("no column " << name);
-    return 0;
-  }
-};
-
-Table read_csv(const std::string& path) {
-  Table t;
-  std::ifstream in(path);
-  std::string line, item;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  while (std::getline(hs, item, ',')) t.header.push_back(item);
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::vector<double> row;
-    while (std::getline(ss, item, ',')) row.push_back(std::stod(item));
-    t.rows.push_back(row);
-  }
-  return t;
-}
+using kinsph_test::read_csv;
+using kinsph_test::Table;
 
 }  // namespace
 
