@@ -1,6 +1,7 @@
 // Figs. 8–12: simple shear, scored against the converged spectral oracle (no exact solution).
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "core/driver/sph_solver.hpp"
 #include "tools/plot_gnuplot.hpp"
@@ -105,8 +106,8 @@ ShearResult run_shear_case(FigureContext& ctx, const ShearCase& c, std::size_t s
     departure = std::max(departure, std::abs(m(0, 0) - 1.0 / 3.0));
     scale = std::max(scale, std::abs(m(0, 0)));
   }
-  const double period_oracle =
-      mean_period(interpolated_maxima(out.oracle.t, quantity_series(out.oracle, Quantity::uu_xx), kPeriodFrom));
+  const std::vector<double> oracle_xx = quantity_series(out.oracle, Quantity::uu_xx);
+  const double period_oracle = mean_period(interpolated_maxima(out.oracle.t, oracle_xx, kPeriodFrom));
   std::vector<std::vector<double>> cols = {out.oracle.t};
   std::vector<std::string> header = {"t"};
   LinePlot plot{c.name + ".csv", c.name + ".png", c.title, "t  (D_r t)", "<uu>_{xx}", {}, {"set key right top"}};
@@ -139,7 +140,8 @@ ShearResult run_shear_case(FigureContext& ctx, const ShearCase& c, std::size_t s
     const double final_err = std::abs(traj.uu.back()(0, 0) - out.oracle.uu.back()(0, 0)) / std::abs(out.oracle.uu.back()(0, 0));
     // Where both oscillate, the period error says how fast the phase drift that dominates a long
     // run's error builds up (maxima after the start-up, as `kinsph compare` finds them).
-    const double period = mean_period(interpolated_maxima(traj.t, quantity_series(traj, Quantity::uu_xx), kPeriodFrom));
+    std::vector<double> xx = quantity_series(traj, Quantity::uu_xx);
+    const double period = mean_period(interpolated_maxima(traj.t, xx, kPeriodFrom));
     char wag[96] = "";
     if (period > 0 && period_oracle > 0)
       std::snprintf(wag, sizeof wag, "; <uu>_xx period %+.2f%%", 100 * (period / period_oracle - 1));
@@ -154,12 +156,12 @@ ShearResult run_shear_case(FigureContext& ctx, const ShearCase& c, std::size_t s
     else
       ctx.note("  %s", line);
     if (!traj.warning.empty()) ctx.note("    driver warning: %s", traj.warning.c_str());
-    cols.push_back(quantity_series(traj, Quantity::uu_xx));
+    cols.push_back(std::move(xx));
     header.push_back("uu_xx_N" + std::to_string(r.N) + "_H" + std::to_string(r.H).substr(0, 5));
     plot.curves.push_back({run_label(r), static_cast<int>(k) + 2, r.style});
     out.runs.push_back(std::move(traj));
   }
-  cols.push_back(quantity_series(out.oracle, Quantity::uu_xx));
+  cols.push_back(oracle_xx);
   header.push_back("uu_xx_oracle");
   plot.curves.push_back({"spectral oracle", static_cast<int>(c.runs.size()) + 2, reference_style()});
   write_columns(ctx.path(c.name + ".csv"), header, cols);
