@@ -14,7 +14,7 @@
 // order): ψ has bias O(h²) and variance O(1/(N h²)), so MISE ∝ N^(−2/3) at h ∝ N^(−1/6);
 // ∇ψ has bias O(h²) and variance O(1/(N h⁴)), rms error ∝ N^(−2/9) at h ∝ N^(−1/9). Both rates
 // are tested (tests/test_density_statistics.cpp).
-// Accuracy per pair: θ to a few ulp (fast_asin), so ψ and ∇ψ carry relative rounding errors
+// Accuracy per pair: θ to 2 ulp (kernels/fast_math.hpp), so ψ and ∇ψ carry relative rounding errors
 // of order (number of pairs)·ε — the estimate's own statistical error dominates by far.
 #include <Eigen/Dense>
 #include <algorithm>
@@ -113,39 +113,42 @@ pair_sums::Sums query_sum(const Search& search, pair_sums::RangeFunction sum_ran
   return s;
 }
 
-/// The sums of two queries (neighbours in the store, so nearly the same candidates) through one
-/// pass over the union of their ranges. The library's searches name a query's ranges sorted and
-/// disjoint, so the union is one linear merge. A query whose ranges are not (another search), or
-/// that has more than fit (none measured), sends both queries down the single path instead: a
-/// candidate in two overlapping ranges would otherwise count twice.
+/// The sums of a group of pair_sums::group_size queries (store neighbours, so nearly the same
+/// candidates) through one pass over the union of their ranges. The library's searches name a
+/// query's ranges sorted and disjoint, so the union is a linear merge per query. A query whose
+/// ranges are not (another search), or that has more than fit (none measured), sends the whole
+/// group down the single path instead: a candidate in two overlapping ranges would otherwise
+/// count twice.
 template <class Search>
-void query_pair_sum(const Search& search, pair_sums::RangeFunction sum_range, pair_sums::PairRangeFunction sum_pair,
-                    const pair_sums::Sources& src, const double* u, const double* v, pair_sums::Sums& su,
-                    pair_sums::Sums& sv) {
-  constexpr std::size_t capacity = 64;
-  pair_sums::SlotRange a[capacity]{}, b[capacity]{}, merged[2 * capacity]{};
-  std::size_t na = 0, nb = 0;
+void query_group_sum(const Search& search, pair_sums::RangeFunction sum_range,
+                     pair_sums::GroupRangeFunction sum_group, const pair_sums::Sources& src, const double* u,
+                     pair_sums::Sums* out) {
+  constexpr std::size_t capacity = 64, group = pair_sums::group_size;
+  pair_sums::SlotRange own[capacity]{}, merged[2][group * capacity]{};
+  std::size_t n = 0;
   bool single = false;
-  auto collect = [&](const double* q, pair_sums::SlotRange* out, std::size_t& n) {
-    search.for_each_candidate_range(q[0], q[1], q[2], [&](std::size_t begin, std::size_t end) {
-      if (n == capacity || (n > 0 && begin < out[n - 1].end)) single = true;
-      else out[n++] = {begin, end};
+  for (std::size_t q = 0; q < group && !single; ++q) {
+    std::size_t m = 0;
+    search.for_each_candidate_range(u[3 * q], u[3 * q + 1], u[3 * q + 2], [&](std::size_t begin, std::size_t end) {
+      if (m == capacity || (m > 0 && begin < own[m - 1].end)) single = true;
+      else own[m++] = {begin, end};
     });
-  };
-  collect(u, a, na);
-  collect(v, b, nb);
+    // merged[q % 2] ← merged[(q + 1) % 2] ∪ own, coalescing overlaps.
+    const pair_sums::SlotRange* a = merged[(q + 1) % 2];
+    pair_sums::SlotRange* to = merged[q % 2];
+    std::size_t k = 0, ia = 0, ib = 0;
+    while (ia < n || ib < m) {
+      const pair_sums::SlotRange next = (ib == m || (ia < n && a[ia].begin <= own[ib].begin)) ? a[ia++] : own[ib++];
+      if (k > 0 && next.begin <= to[k - 1].end) to[k - 1].end = std::max(to[k - 1].end, next.end);
+      else to[k++] = next;
+    }
+    n = k;
+  }
   if (single) {
-    su = query_sum(search, sum_range, src, u[0], u[1], u[2]);
-    sv = query_sum(search, sum_range, src, v[0], v[1], v[2]);
+    for (std::size_t q = 0; q < group; ++q) out[q] = query_sum(search, sum_range, src, u[3 * q], u[3 * q + 1], u[3 * q + 2]);
     return;
   }
-  std::size_t n = 0, ia = 0, ib = 0;
-  while (ia < na || ib < nb) {
-    const pair_sums::SlotRange next = (ib == nb || (ia < na && a[ia].begin <= b[ib].begin)) ? a[ia++] : b[ib++];
-    if (n > 0 && next.begin <= merged[n - 1].end) merged[n - 1].end = std::max(merged[n - 1].end, next.end);
-    else merged[n++] = next;
-  }
-  if (n > 0) sum_pair(src, merged, n, u, v, su, sv);
+  if (n > 0) sum_group(src, merged[(group - 1) % 2], n, u, out);
 }
 }  // namespace density_detail
 
@@ -154,7 +157,7 @@ void DensityEstimator::run_at_particles(const Search& search, ParticleStore& sto
   const pair_sums::Sources src = sources_for(store);
   const pair_sums::ShapeFunctions& f = shape_functions();
   const pair_sums::RangeFunction sum_range = Gradient ? f.density_gradient : f.density;
-  const pair_sums::PairRangeFunction sum_pair = Gradient ? f.density_gradient_pair : f.density_pair;
+  const pair_sums::GroupRangeFunction sum_group = Gradient ? f.density_gradient_group : f.density_group;
   const auto n = static_cast<std::ptrdiff_t>(store.size());
   const double* x = store.x.data();
   const double* y = store.y.data();
@@ -174,23 +177,27 @@ void DensityEstimator::run_at_particles(const Search& search, ParticleStore& sto
     }
     return static_cast<std::uint64_t>(s.pairs);
   };
-  // Queries go in fixed pairs (2m, 2m + 1) — store neighbours, so after a search's build mostly
-  // of one cell — that share one pass 1 (pair_sums.hpp, AVX-512). The pairing depends on the
-  // index alone, never on the thread. Dynamic chunks: neighbour counts vary a lot across a
-  // nematic state. Integer pair counts make the only cross-thread reduction order-independent.
-  const std::ptrdiff_t query_pairs = (n + 1) / 2;
-#pragma omp parallel for schedule(dynamic, 32) reduction(+ : pairs)
-  for (std::ptrdiff_t m = 0; m < query_pairs; ++m) {
-    const std::ptrdiff_t i = 2 * m;
-    if (i + 1 == n || sum_pair == nullptr) {  // the last of an odd count; or a set without pairs
-      for (std::ptrdiff_t k = i; k < std::min(i + 2, n); ++k)
+  // Queries go in fixed groups (4m … 4m + 3) — store neighbours, so after a search's build
+  // mostly of one cell — that share one pass 1 and one gather (pair_sums.hpp, AVX-512). The
+  // grouping depends on the index alone, never on the thread. Dynamic chunks: neighbour counts
+  // vary a lot across a nematic state. Integer pair counts make the only cross-thread reduction
+  // order-independent.
+  constexpr auto group = static_cast<std::ptrdiff_t>(pair_sums::group_size);
+  const std::ptrdiff_t groups = (n + group - 1) / group;
+#pragma omp parallel for schedule(dynamic, 8) reduction(+ : pairs)
+  for (std::ptrdiff_t m = 0; m < groups; ++m) {
+    const std::ptrdiff_t first = group * m;
+    if (first + group > n || sum_group == nullptr) {  // the last, short group; or a set without groups
+      for (std::ptrdiff_t k = first; k < std::min(first + group, n); ++k)
         pairs += write(k, density_detail::query_sum(search, sum_range, src, x[k], y[k], z[k]));
       continue;
     }
-    const double u[3] = {x[i], y[i], z[i]}, v[3] = {x[i + 1], y[i + 1], z[i + 1]};
-    pair_sums::Sums su, sv;
-    density_detail::query_pair_sum(search, sum_range, sum_pair, src, u, v, su, sv);
-    pairs += write(i, su) + write(i + 1, sv);
+    double u[3 * pair_sums::group_size];
+    for (std::ptrdiff_t q = 0; q < group; ++q)
+      u[3 * q] = x[first + q], u[3 * q + 1] = y[first + q], u[3 * q + 2] = z[first + q];
+    pair_sums::Sums s[pair_sums::group_size];
+    density_detail::query_group_sum(search, sum_range, sum_group, src, u, s);
+    for (std::ptrdiff_t q = 0; q < group; ++q) pairs += write(first + q, s[q]);
   }
   pairs_ = pairs;
 }

@@ -1,62 +1,55 @@
 #pragma once
-// Branch-free arcsine that the compiler can vectorise inside a kernel loop (libm's asin is an
-// opaque call, so a loop that uses it stays scalar). The geodesic distance of a kept pair is
-// θ = 2·asin(|u−v|/2): unlike acos(u·v) it keeps full relative accuracy as θ → 0.
+// The geodesic distance of a kernel pair from its chord, without a transcendental call that the
+// compiler cannot vectorise (libm's asin is opaque, so a loop that calls it stays scalar).
+// θ = 2·asin(c/2) with c = |u − v|: unlike acos(u·v) it keeps full relative accuracy as θ → 0.
 //
-// Method: for |x| ≤ 1/2, asin(x) = x + x·s·P(s) with s = x²; for |x| > 1/2 the half-angle
-// identity asin(x) = π/2 − 2·asin(√((1−|x|)/2)) maps the argument back to [0, 1/2], so one
-// polynomial in s ∈ [0, 1/4] serves the whole range. P has degree 12 (a Chebyshev fit of
-// (asin(√s)/√s − 1)/s, computed with mpmath at 50 digits; fit error 1.5e-17 in P, i.e. below
-// 4e-18 relative in asin), so the error is dominated by rounding: a few ulp over [−1, 1]
-// (tests/test_fast_math.cpp measures it against long double over the whole range).
-// Both branches are always computed and blended, which is what lets the loop vectorise.
-#include <cmath>
+// Method: a kernel of width h ≤ π/4 reaches θ < 2h ≤ π/2, i.e. chords c ≤ √2, and there
+//   θ = c·(1 + s·G(s)),   s = c²/4 ∈ [0, 1/2],   G(s) = (asin(√s)/√s − 1)/s,
+// with G a polynomial of degree 19: a Chebyshev fit on [0, 1/2] (mpmath, 50 digits) whose error,
+// with the coefficients rounded to double, is 5.5e-18 relative in θ (< 0.05 ulp). One polynomial
+// over the whole range, with no half-angle branch and no square root before it: s comes from c²,
+// so in the vectorised sums G is evaluated while √(c²) is still in flight. The polynomial is
+// taken in c² itself, G(c²/4)/4 = Σ a_k (c²)^k / 4^(k+1): scaling by powers of two is exact, and
+// it saves a multiplication and lets sin²θ = c² − (c²)²/4 reuse (c²)².
+// θ's error is then the rounding of the few operations after G: ≤ 2 ulp over the whole range
+// (tests/test_fast_math.cpp measures it against long double).
 
 namespace kinsph {
 
 namespace fast_math_detail {
-// Coefficients of P(s), highest degree first (Horner order).
-inline constexpr double asin_poly[13] = {
-    0.028757851367421566,  -0.014851887071247204, 0.017400879442694021, 0.0054575067186403581,
-    0.010322814350185779,  0.011479177415184906,  0.013971212973552933, 0.017352392720869973,
-    0.022372172942149889,  0.030381944138531247,  0.044642857146355429, 0.074999999999984329,
-    0.16666666666666669,
+// Coefficients a_k of G(s), lowest degree first.
+inline constexpr double chord_angle_poly[20] = {
+    0.16666666666666666,  0.0750000000000028,    0.04464285714211393,  0.03038194452250247,
+    0.02237215476552006,  0.017352910485470593,  0.01396156950707128,  0.011603298700993395,
+    0.00917160999006769,  0.013442391811587493,  -0.025581324215004246, 0.17101146220020227,
+    -0.6297138419141283,  1.8963187485717359,    -4.297586832199172,   7.358619925497615,
+    -9.158597380805825,   7.8829450923016555,    -4.201910132386749,   1.0656658840535,
 };
-// π/2 split into a double and its remainder, so π/2 − 2p loses nothing to π/2's rounding.
-inline constexpr double half_pi_hi = 1.5707963267948966;
-inline constexpr double half_pi_lo = 6.123233995736766e-17;
 
-inline double asin_core_poly(double s) noexcept {
-  double p = asin_poly[0];
-  for (int k = 1; k < 13; ++k) p = p * s + asin_poly[k];
+/// a_k / 4^(k+1): the coefficient of (c²)^k in G(c²/4)/4.
+struct ChordSqAnglePoly {
+  double c[20];
+};
+inline constexpr ChordSqAnglePoly chord_sq_angle_poly = [] {
+  ChordSqAnglePoly p{};
+  double scale = 0.25;
+  for (int k = 0; k < 20; ++k, scale *= 0.25) p.c[k] = chord_angle_poly[k] * scale;
   return p;
-}
+}();
 }  // namespace fast_math_detail
 
-/// asin(x) for x ∈ [−1, 1], a few ulp, branch-free (NaN outside the domain, like std::asin).
-inline double fast_asin(double x) noexcept {
-  using namespace fast_math_detail;
-  const double a = std::fabs(x);
-  const bool far = a > 0.5;
-  const double s = far ? 0.5 * (1.0 - a) : a * a;  // 1 − a is exact here (Sterbenz)
-  const double t = far ? std::sqrt(s) : a;
-  const double p = t + t * (s * asin_core_poly(s));
-  const double r = far ? half_pi_hi - (2.0 * p - half_pi_lo) : p;
-  return std::copysign(r, x);
+/// θ = 2·asin(c/2) from a chord c ∈ [0, √2] and its square (θ ≤ π/2): c + (c·c²)·G(c²/4)/4 by
+/// Estrin's scheme (a dependency chain of 5 multiply-adds rather than Horner's 20). The
+/// vectorised sums (kernels/pair_sums_body.hpp) use the same arithmetic lane by lane.
+inline double geodesic_from_short_chord(double chord, double chord_sq) noexcept {
+  constexpr const double* a = fast_math_detail::chord_sq_angle_poly.c;
+  const double x = chord_sq, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
+  double e[10];
+  for (int k = 0; k < 10; ++k) e[k] = a[2 * k] + a[2 * k + 1] * x;
+  const double f0 = e[0] + e[1] * x2, f1 = e[2] + e[3] * x2, f2 = e[4] + e[5] * x2, f3 = e[6] + e[7] * x2,
+               f4 = e[8] + e[9] * x2;
+  const double g = ((f0 + f1 * x4) + (f2 + f3 * x4) * x8) + f4 * x16;
+  return chord + (chord * chord_sq) * g;
 }
-
-/// asin(x) for x ∈ [0, 1] (no sign handling): the form the kernel sums use, where the argument
-/// is a half chord and so never negative.
-inline double fast_asin_nonnegative(double x) noexcept {
-  using namespace fast_math_detail;
-  const bool far = x > 0.5;
-  const double s = far ? 0.5 * (1.0 - x) : x * x;
-  const double t = far ? std::sqrt(s) : x;
-  const double p = t + t * (s * asin_core_poly(s));
-  return far ? half_pi_hi - (2.0 * p - half_pi_lo) : p;
-}
-
-/// Geodesic distance between unit vectors from their chord c = |u − v| ∈ [0, 2]: θ = 2·asin(c/2).
-inline double geodesic_from_chord(double chord) noexcept { return 2.0 * fast_asin_nonnegative(0.5 * chord); }
 
 }  // namespace kinsph

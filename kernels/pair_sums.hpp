@@ -7,8 +7,9 @@
 //   d = u·u_j; s = sign d (the nearer of j and its ghost −u_j, since h_j ≤ π/4 at most one
 //   of them reaches u); keep = |d| > cos(2h_j)   — the one support test, as in pair_predicate;
 //   e = u − s·u_j, c² = |e|², c = √c²            — chord, accurate as θ → 0;
-//   cusp/spline: θ = 2 asin(c/2) (fast_asin, polynomial), q = θ/h_j, K(q), −K'(q);
-//                gradient weight −K'(q)·w_j/(h_j sin θ), sin θ = c·√(1 − c²/4)  (2 √, 1 ÷);
+//   cusp/spline: θ = 2 asin(c/2) (kernels/fast_math.hpp: a polynomial in c², times c),
+//                q = θ/h_j, K(q), −K'(q);
+//                gradient weight −K'(q)·w_j/(h_j sin θ), sin θ = √(c² − c⁴/4)  (2 √, 1 ÷);
 //   wendland:    q = c/sin h_j, K(q) = (1−q/2)^4(1+2q); its gradient weight 5(1−q/2)^3·w_j/sin²h_j
 //                has no 1/c singularity and needs neither asin nor a division (1 √).
 // The gradient of a pair is weight·(v − (u·v)u) with v = s·u_j, written −e + (c²/2)u (exact
@@ -55,18 +56,21 @@ struct SlotRange {
 using RangeFunction = void (*)(const Sources& sources, const SlotRange* ranges, std::size_t range_count, double ux,
                                double uy, double uz, Sums& out) noexcept;
 
-/// The sums of two queries u, v (3 coordinates each) over the union of their candidate ranges
-/// (sorted, disjoint): each candidate is loaded once and tested against both, and each query
-/// keeps exactly the pairs in its own support — the same pairs as two single calls, summed in
-/// the order of the union's slots.
-using PairRangeFunction = void (*)(const Sources& sources, const SlotRange* ranges, std::size_t range_count,
-                                   const double* u, const double* v, Sums& out_u, Sums& out_v) noexcept;
+/// Queries that share one pass over their candidates, on the sets that group them (AVX-512).
+inline constexpr std::size_t group_size = 8;
 
-/// The sums of one kernel shape: density only or density and gradient, for one query and for
-/// two (the pair functions are null where a set takes every query alone).
+/// The sums of `group_size` queries (coordinates u[3q], u[3q + 1], u[3q + 2] for query q) over
+/// the union of their candidate ranges (sorted, disjoint): each candidate is loaded and tested
+/// once for all of them, each kept source gathered once, and each query sums exactly the pairs
+/// in its own support — the same pairs as single calls, summed in the order of the union's slots.
+using GroupRangeFunction = void (*)(const Sources& sources, const SlotRange* ranges, std::size_t range_count,
+                                    const double* u, Sums* out) noexcept;
+
+/// The sums of one kernel shape: density only or density and gradient, for one query and for a
+/// group (the group functions are null where a set takes every query alone).
 struct ShapeFunctions {
   RangeFunction density, density_gradient;
-  PairRangeFunction density_pair, density_gradient_pair;
+  GroupRangeFunction density_group, density_gradient_group;
 };
 
 /// One instruction set's sums, per kernel shape.

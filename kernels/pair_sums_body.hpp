@@ -11,17 +11,19 @@
 // Per candidate (pass 1): 4 loads, 3 FMA for u·u_j, |·| and a compare against cos(2h_j) — the
 // mask — then a branch-free compaction of the kept slots (AVX-512: one register compress per 8,
 // masked loads for a range's last vector, four vectors per loop test; and the particle sums
-// take queries in pairs, so the 4 loads of a candidate serve two support tests).
-// Per kept pair (pass 2, lanes all valid): 5 gathered loads ({1/h_j, w_j} side by side), u·u_j
-// again for the sign fold (3 FMA, 2 bit ops), chord (3 FMA + 3 FMA), one packed sqrt;
-// cusp/spline: cos(θ/2) (1 sqrt), asin (degree-12 polynomial by Estrin: 13 FMA/mul on a chain 4
-// deep, 2 blends), the shape (≈5 FMA, spline 2 blends), one division for w_j/(h_j sin θ) issued
-// beside the asin; then 5 accumulations. Wendland: no asin, no second sqrt, no division.
-// The kept-pair loop is latency-bound (Horner's 13-deep chain cost 10–20 % of the rate, measured).
+// take queries in groups of pair_sums::group_size store neighbours, so the 4 loads of a
+// candidate serve the whole group's support tests, and one compress keeps the union of the
+// group's pairs, each slot tagged with the queries it belongs to).
+// Per kept pair (pass 2, lanes all valid): 5 gathered loads ({1/h_j, w_j} side by side; on the
+// group path once per group, not per query), u·u_j again for the sign fold (3 FMA, 2 bit ops),
+// chord (3 FMA + 3 FMA); cusp/spline: θ/h from c and c² (the degree-19 polynomial of
+// fast_math.hpp in c² by Estrin, ≈ 24 FMA/mul on a chain 5 deep, beside √c²), sin θ =
+// √(c² − c⁴/4) and one division for w_j/(h_j sin θ), the shape (≈ 5 FMA, spline 2 blends),
+// then 5 accumulations. Wendland: no polynomial, no second sqrt, no division.
 // The kept pairs of all of a query's ranges share one buffer, so pass 2 runs on full vectors.
 // Checked in the assembly (objdump -dr of pair_sums.cpp.o, GCC 12 -O3): the kept-pair loop
-// (inlined at each of its call sites) issues 2 vsqrtpd zmm and one vdivpd zmm per 8 pairs; the
-// function calls nothing (no libm, no memset).
+// (inlined at each of its call sites) issues 2 vsqrtpd zmm and one vdivpd zmm per 8 pairs, keeps
+// its accumulators in registers; the function calls nothing (no libm, no memset).
 
 #ifndef KINSPH_PAIR_LANES
 #error "define KINSPH_PAIR_LANES before including kernels/pair_sums_body.hpp"
@@ -63,26 +65,19 @@ inline double horizontal_sum(Vec v) noexcept {
   return s;
 }
 
-/// asin(t) for t = c/2 ∈ [0, 1/√2] given also cos_half = √(1 − t²), with the fast_math
-/// polynomial. For t > 1/2 the identity asin t = π/4 + asin((t − cos_half)/√2) maps the
-/// argument into [−0.26, 0] — reusing cos_half (needed for sin θ anyway) instead of a third sqrt.
-[[gnu::always_inline]] inline Vec asin_half_chord(Vec t, Vec cos_half) noexcept {
-  constexpr double inv_sqrt2 = 0.70710678118654752440;
-  constexpr double quarter_pi = 0.78539816339744830962;
-  const Mask far = t > 0.5;
-  const Vec x = select(far, (t - cos_half) * inv_sqrt2, t);
-  const Vec s = x * x;
-  // Estrin's scheme, not Horner's: the same degree-12 polynomial in s with a dependency chain of
-  // 4 multiply-adds instead of 13, so the kept-pair loop (which is latency- not throughput-bound:
-  // the out-of-order window holds only a couple of its iterations) is not serialised on it.
-  constexpr const double* a = fast_math_detail::asin_poly;  // a[k]: coefficient of s^(12 − k)
-  const Vec s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
-  const Vec e0 = a[12] + a[11] * s, e1 = a[10] + a[9] * s, e2 = a[8] + a[7] * s, e3 = a[6] + a[5] * s,
-            e4 = a[4] + a[3] * s, e5 = a[2] + a[1] * s;
-  const Vec f0 = e0 + e1 * s2, f1 = e2 + e3 * s2, f2 = e4 + e5 * s2;
-  const Vec p = (f0 + f1 * s4) + (f2 + a[0] * s4) * s8;
-  // The π/4 offset joins before the last multiply-add, off the dependency chain.
-  return x * (s * p) + select(far, quarter_pi + x, x);
+/// θ/h from the chord c, its square c², (c²)² and 1/h: (c/h)·(1 + c²·G(c²/4)/4), the polynomial
+/// and grouping of fast_math's geodesic_from_short_chord. G waits only for c², not for √(c²),
+/// so the square root runs beside Estrin's tree (depth 5) and joins at the last multiply-add.
+[[gnu::always_inline]] inline Vec angle_over_width(Vec c, Vec c2, Vec c2_sq, Vec inv_scale) noexcept {
+  constexpr const double* a = fast_math_detail::chord_sq_angle_poly.c;  // a[k]: coefficient of (c²)^k
+  const Vec x = c2, x2 = c2_sq, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
+  Vec e[10];
+  for (int k = 0; k < 10; ++k) e[k] = a[2 * k] + a[2 * k + 1] * x;
+  const Vec f0 = e[0] + e[1] * x2, f1 = e[2] + e[3] * x2, f2 = e[4] + e[5] * x2, f3 = e[6] + e[7] * x2,
+            f4 = e[8] + e[9] * x2;
+  const Vec g = ((f0 + f1 * x4) + (f2 + f3 * x4) * x8) + f4 * x16;
+  const Vec ci = c * inv_scale;
+  return ci + (ci * x) * g;
 }
 
 struct CuspShape {
@@ -149,11 +144,12 @@ struct Accumulators {
 #endif
 
 /// The full kernel evaluation for one vector of kept pairs (contiguous, gathered buffers).
-/// Padding lanes carry weight 0 and add nothing.
+/// `weight` is w_j, or 0 in lanes that are not this query's pairs (padding, the group path's
+/// pairs of the other queries), which then add nothing.
 template <class Shape, bool Gradient>
 [[gnu::always_inline]] inline void kept_step(const double* x, const double* y, const double* z,
-                                             const double* inv_scale, const double* weight, Vec ux, Vec uy,
-                                             Vec uz, Accumulators& acc) noexcept {
+                                             const double* inv_scale, Vec weight, Vec ux, Vec uy, Vec uz,
+                                             Accumulators& acc) noexcept {
   const Vec xj = load(x), yj = load(y), zj = load(z);
   const Vec sign = unit_sign(ux * xj + uy * yj + uz * zj);
   const Vec ex = ux - sign * xj;
@@ -163,17 +159,18 @@ template <class Shape, bool Gradient>
   const Vec c = vsqrt(c2);
   Vec k, g{};
   if constexpr (Shape::angular) {
-    const Vec cos_half = vsqrt(1.0 - 0.25 * c2);
-    // The division by sin θ is issued here, beside the asin, so that its latency overlaps the
-    // polynomial's rather than adding to the chain (the loop is latency-bound).
+    const Vec c2_sq = c2 * c2;
+    // sin θ = c·cos(θ/2) = √(c² − (c²)²/4): its root and the division by it are issued here,
+    // beside the polynomial, so that their latency overlaps its. (Replacing both by the 14-bit
+    // reciprocal square root and two Newton steps measured 4 % slower: the divider is not what
+    // binds.)
     Vec grad_scale{};
     if constexpr (Gradient) {
       const Mask apart = c2 > 0.0;
-      const Vec sin_theta = select(apart, c * cos_half, splat(1.0));
-      grad_scale = select(apart, load(weight) * load(inv_scale) / sin_theta, Vec{});
+      const Vec sin_theta = vsqrt(select(apart, c2 - 0.25 * c2_sq, splat(1.0)));
+      grad_scale = select(apart, weight * load(inv_scale) / sin_theta, Vec{});
     }
-    const Vec two_inv = 2.0 * load(inv_scale);
-    const Vec q = asin_half_chord(0.5 * c, cos_half) * two_inv;
+    const Vec q = angle_over_width(c, c2, c2_sq, load(inv_scale));
     Vec minus_dk;
     Shape::eval(q, k, minus_dk);
     if constexpr (Gradient) g = grad_scale * minus_dk;
@@ -182,9 +179,9 @@ template <class Shape, bool Gradient>
     const Vec r = 1.0 - 0.5 * q;
     const Vec r3 = r * r * r;
     k = r3 * r * (1.0 + 2.0 * q);
-    if constexpr (Gradient) g = (5.0 * load(weight)) * (load(inv_scale) * load(inv_scale)) * r3;
+    if constexpr (Gradient) g = (5.0 * weight) * (load(inv_scale) * load(inv_scale)) * r3;
   }
-  acc.psi += load(weight) * k;
+  acc.psi += weight * k;
   if constexpr (Gradient) {
     acc.tx += g * ex;
     acc.ty += g * ey;
@@ -201,6 +198,10 @@ template <class Shape, bool Gradient>
 // on padding lanes and on per-range horizontal sums; here a query pads at most one vector and
 // sums its lanes once. The order of the pairs is fixed by the ranges, not by the thread.
 inline constexpr std::size_t batch = 512;
+
+// The group sums tag each kept slot with the queries that keep it: bit 62 − q for query q.
+inline constexpr std::int64_t query_tag(std::size_t q) noexcept { return std::int64_t{1} << (62 - q); }
+inline constexpr std::int64_t slot_bits = query_tag(group_size - 1) - 1;
 
 /// The kept pairs of a query awaiting pass 2: their slots, and the gathered source arrays. Room
 /// for `batch` plus five vectors: up to four appends between flush tests once the count is just
@@ -219,7 +220,7 @@ struct KeptBuffer {
   /// Gathers the sources of idx[from, to) into the arrays.
   [[gnu::always_inline]] void gather(const Sources& src, std::size_t from, std::size_t to) noexcept {
     for (std::size_t k = from; k < to; ++k) {
-      const auto s = static_cast<std::size_t>(idx[k]);
+      const auto s = static_cast<std::size_t>(idx[k] & slot_bits);
       x[k] = src.x[s], y[k] = src.y[s], z[k] = src.z[s];
       inv[k] = src.scale_weight[2 * s], w[k] = src.scale_weight[2 * s + 1];
     }
@@ -229,6 +230,19 @@ struct KeptBuffer {
     count -= from;
   }
 };
+
+/// A query's lane accumulators added to its sums, the lanes in a fixed order.
+template <bool Gradient>
+[[gnu::always_inline]] inline void add_lanes(const Accumulators& acc, std::size_t kept, Sums& out) noexcept {
+  out.psi += horizontal_sum(acc.psi);
+  out.pairs += static_cast<double>(kept);
+  if constexpr (Gradient) {
+    out.tx += horizontal_sum(acc.tx);
+    out.ty += horizontal_sum(acc.ty);
+    out.tz += horizontal_sum(acc.tz);
+    out.radial += horizontal_sum(acc.radial);
+  }
+}
 
 /// One query's side of the sums: its kept buffer, its lane accumulators and pass 2.
 template <class Shape, bool Gradient>
@@ -241,8 +255,12 @@ struct QuerySums {
   void set_query(double x, double y, double z) noexcept { ux = splat(x), uy = splat(y), uz = splat(z); }
 
   [[gnu::always_inline]] void evaluate(std::size_t n) noexcept {  // pass 2 over buf[0, n), n a multiple of lanes
+    // A local copy: GCC cannot tell the members from the buffers the loop reads, and would store
+    // all five accumulators on every iteration.
+    Accumulators a = acc;
     for (std::size_t k = 0; k < n; k += lanes)
-      kept_step<Shape, Gradient>(buf.x + k, buf.y + k, buf.z + k, buf.inv + k, buf.w + k, ux, uy, uz, acc);
+      kept_step<Shape, Gradient>(buf.x + k, buf.y + k, buf.z + k, buf.inv + k, load(buf.w + k), ux, uy, uz, a);
+    acc = a;
   }
   [[gnu::always_inline]] void flush_if_full(const Sources& src) noexcept {
     if (buf.count < batch) return;
@@ -262,35 +280,99 @@ struct QuerySums {
     for (double* a : {buf.x, buf.y, buf.z, buf.inv, buf.w}) __builtin_memcpy(a + n, &zero, sizeof zero);
     evaluate(padded);
     kept += n;
-    out.psi += horizontal_sum(acc.psi);
-    out.pairs += static_cast<double>(kept);
-    if constexpr (Gradient) {
-      out.tx += horizontal_sum(acc.tx);
-      out.ty += horizontal_sum(acc.ty);
-      out.tz += horizontal_sum(acc.tz);
-      out.radial += horizontal_sum(acc.radial);
-    }
+    add_lanes<Gradient>(acc, kept, out);
   }
+#if KINSPH_PAIR_LANES == 8
+  /// Pass 1 for one vector of candidates (positions, cos 2h_j; filter_ranges loads them).
+  [[gnu::always_inline]] void test(std::size_t j, __m512d x, __m512d y, __m512d z, __m512d cs) noexcept {
+    const __m512d d = _mm512_fmadd_pd(reinterpret_cast<__m512d>(uz), z,
+                                      _mm512_fmadd_pd(reinterpret_cast<__m512d>(uy), y,
+                                                      _mm512_mul_pd(reinterpret_cast<__m512d>(ux), x)));
+    buf.append(_mm512_cmp_pd_mask(_mm512_abs_pd(d), cs, _CMP_GT_OQ), j);
+  }
+#endif
 };
 
-/// Pass 1 for Q queries at once over the same candidate ranges: each candidate's position and
-/// cos(2h_j) are loaded once and tested against every query, each of which appends its kept
-/// slots to its own buffer (pass 2 then runs per query). Two store neighbours' candidates are
-/// each ~96 % of their union (Watson κ = 50, N = 10³–10⁵), so a pair of queries halves the loads
-/// and the per-range loop overhead of pass 1 for 4 % more support tests.
+#if KINSPH_PAIR_LANES == 8
+/// A group of queries' side of the sums when they share pass 1 (AVX-512): one kept buffer holds
+/// the union of their pairs, each slot tagged with the queries that keep it, and is gathered
+/// once; pass 2 then runs over it once per query with the other queries' lanes weighted 0.
+/// Store neighbours' supports overlap (each of two keeps ~96 % of their union, Watson κ = 50,
+/// N = 10³–10⁵), so this evaluates a few per cent more lanes than separate buffers but loads,
+/// tests and compacts each candidate vector once for the group and gathers each shared source
+/// once instead of once per query (the gather was a quarter of the pass for single queries).
+/// Each query's pairs are summed in the union's order, a function of the index alone.
 template <class Shape, bool Gradient, std::size_t Q>
+struct QueryGroupSums {
+  Vec qx[Q], qy[Q], qz[Q];
+  KeptBuffer buf;
+  Accumulators acc[Q];
+  std::size_t kept[Q] = {};
+
+  void set_queries(const double* u) noexcept {
+    for (std::size_t q = 0; q < Q; ++q) qx[q] = splat(u[3 * q]), qy[q] = splat(u[3 * q + 1]), qz[q] = splat(u[3 * q + 2]);
+  }
+
+  [[gnu::always_inline]] void test(std::size_t j, __m512d x, __m512d y, __m512d z, __m512d cs) noexcept {
+    __m512i tagged = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(j)), _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0));
+    __mmask8 keep = 0;
+    for (std::size_t q = 0; q < Q; ++q) {
+      const __m512d d = _mm512_fmadd_pd(reinterpret_cast<__m512d>(qz[q]), z,
+                                        _mm512_fmadd_pd(reinterpret_cast<__m512d>(qy[q]), y,
+                                                        _mm512_mul_pd(reinterpret_cast<__m512d>(qx[q]), x)));
+      const __mmask8 k = _mm512_cmp_pd_mask(_mm512_abs_pd(d), cs, _CMP_GT_OQ);
+      tagged = _mm512_mask_or_epi64(tagged, k, tagged, _mm512_set1_epi64(query_tag(q)));
+      keep = _kor_mask8(keep, k);
+    }
+    _mm512_storeu_si512(buf.idx + buf.count, _mm512_maskz_compress_epi64(keep, tagged));
+    buf.count += static_cast<std::size_t>(__builtin_popcount(keep));
+  }
+
+  [[gnu::always_inline]] void evaluate(std::size_t n) noexcept {
+    for (std::size_t q = 0; q < Q; ++q) {
+      Accumulators a = acc[q];  // a local copy, as in QuerySums::evaluate
+      std::size_t mine_count = 0;
+      const __m512i tag = _mm512_set1_epi64(query_tag(q));
+      for (std::size_t k = 0; k < n; k += lanes) {
+        const __mmask8 mine = _mm512_test_epi64_mask(_mm512_load_si512(buf.idx + k), tag);
+        mine_count += static_cast<std::size_t>(__builtin_popcount(mine));
+        const Vec w = reinterpret_cast<Vec>(_mm512_maskz_load_pd(mine, buf.w + k));
+        kept_step<Shape, Gradient>(buf.x + k, buf.y + k, buf.z + k, buf.inv + k, w, qx[q], qy[q], qz[q], a);
+      }
+      acc[q] = a;
+      kept[q] += mine_count;
+    }
+  }
+  [[gnu::always_inline]] void flush_if_full(const Sources& src) noexcept {
+    if (buf.count < batch) return;
+    const std::size_t full = buf.count / lanes * lanes;
+    buf.gather(src, 0, full);
+    evaluate(full);
+    buf.move_tail(full);
+  }
+  [[gnu::always_inline]] void finish(const Sources& src, Sums* out) noexcept {
+    const std::size_t n = buf.count, padded = (n + lanes - 1) / lanes * lanes;
+    buf.gather(src, 0, n);
+    // Zero padding, slots untagged: the padding lanes are no query's.
+    const Vec zero{};
+    for (double* a : {buf.x, buf.y, buf.z, buf.inv, buf.w}) __builtin_memcpy(a + n, &zero, sizeof zero);
+    __builtin_memcpy(buf.idx + n, &zero, sizeof zero);
+    evaluate(padded);
+    for (std::size_t q = 0; q < Q; ++q) add_lanes<Gradient>(acc[q], kept[q], out[q]);
+  }
+};
+#endif
+
+/// Pass 1 over a query's candidate ranges: the support test of every candidate, the kept slots
+/// appended to `sums`' buffer (QuerySums, or on AVX-512 QueryGroupSums for a group of queries),
+/// which runs pass 2 whenever that buffer is full.
+template <class Sink>
 [[gnu::always_inline]] inline void filter_ranges(const Sources& src, const SlotRange* ranges, std::size_t range_count,
-                   QuerySums<Shape, Gradient>* (&queries)[Q]) noexcept {
+                                                 Sink& sums) noexcept {
 #if KINSPH_PAIR_LANES == 8
   // AVX-512: one loop per range, the last vector's missing lanes masked off at the load (masked
   // loads cost what plain ones do and never fault), so a range costs one loop exit and no
   // separate remainder branch: ranges are short, and their branches are what mispredicts.
-  __m512d qx[Q], qy[Q], qz[Q];
-  for (std::size_t q = 0; q < Q; ++q) {
-    qx[q] = reinterpret_cast<__m512d>(queries[q]->ux);
-    qy[q] = reinterpret_cast<__m512d>(queries[q]->uy);
-    qz[q] = reinterpret_cast<__m512d>(queries[q]->uz);
-  }
   const __m512d two = _mm512_set1_pd(2.0);
   for (std::size_t r = 0; r < range_count; ++r) {
     const std::size_t end = ranges[r].end;
@@ -298,13 +380,7 @@ template <class Shape, bool Gradient, std::size_t Q>
       const __m512d x = _mm512_maskz_loadu_pd(live, src.x + j), y = _mm512_maskz_loadu_pd(live, src.y + j),
                     z = _mm512_maskz_loadu_pd(live, src.z + j);
       const __m512d cs = _mm512_mask_loadu_pd(two, live, src.cos_support + j);
-      for (std::size_t q = 0; q < Q; ++q) {
-        const __m512d d = _mm512_fmadd_pd(qz[q], z, _mm512_fmadd_pd(qy[q], y, _mm512_mul_pd(qx[q], x)));
-        queries[q]->buf.append(_mm512_cmp_pd_mask(_mm512_abs_pd(d), cs, _CMP_GT_OQ), j);
-      }
-    };
-    auto flush = [&] {
-      for (std::size_t q = 0; q < Q; ++q) queries[q]->flush_if_full(src);
+      sums.test(j, x, y, z, cs);
     };
     std::size_t j = ranges[r].begin;
     for (; j + 4 * lanes <= end; j += 4 * lanes) {  // four vectors per flush test
@@ -312,17 +388,16 @@ template <class Shape, bool Gradient, std::size_t Q>
       test(j + lanes, 0xFF);
       test(j + 2 * lanes, 0xFF);
       test(j + 3 * lanes, 0xFF);
-      flush();
+      sums.flush_if_full(src);
     }
     for (; j < end; j += lanes) {
       const std::size_t left = end - j;
       test(j, static_cast<__mmask8>(left >= lanes ? 0xFFu : (1u << left) - 1u));
-      flush();
+      sums.flush_if_full(src);
     }
   }
 #else
-  static_assert(Q == 1, "only the AVX-512 set shares pass 1 between queries (see `functions`)");
-  QuerySums<Shape, Gradient>& qs = *queries[0];
+  auto& qs = sums;
   for (std::size_t r = 0; r < range_count; ++r) {
     const std::size_t end = ranges[r].end;
     std::size_t j = ranges[r].begin;
@@ -353,31 +428,26 @@ void accumulate(const Sources& src, const SlotRange* ranges, std::size_t range_c
                 double uz, Sums& out) noexcept {
   QuerySums<Shape, Gradient> a;
   a.set_query(ux, uy, uz);
-  QuerySums<Shape, Gradient>* queries[1] = {&a};
-  filter_ranges(src, ranges, range_count, queries);
+  filter_ranges(src, ranges, range_count, a);
   a.finish(src, out);
 }
 
+#if KINSPH_PAIR_LANES == 8
 template <class Shape, bool Gradient>
-void accumulate_pair(const Sources& src, const SlotRange* ranges, std::size_t range_count, const double* u,
-                     const double* v, Sums& out_u, Sums& out_v) noexcept {
-  // Two named locals, not an array: a version over an array of queries (with a k-way merge of
-  // their ranges) measured no faster than single queries at N = 10⁴ for two of them, and 1.6×
-  // slower for four.
-  QuerySums<Shape, Gradient> a, b;
-  a.set_query(u[0], u[1], u[2]);
-  b.set_query(v[0], v[1], v[2]);
-  QuerySums<Shape, Gradient>* queries[2] = {&a, &b};
-  filter_ranges(src, ranges, range_count, queries);
-  a.finish(src, out_u);
-  b.finish(src, out_v);
+void accumulate_group(const Sources& src, const SlotRange* ranges, std::size_t range_count, const double* u,
+                      Sums* out) noexcept {
+  QueryGroupSums<Shape, Gradient, group_size> g;
+  g.set_queries(u);
+  filter_ranges(src, ranges, range_count, g);
+  g.finish(src, out);
 }
+#endif
 
 template <class Shape>
 constexpr ShapeFunctions shape_functions() {
 #if KINSPH_PAIR_LANES == 8
-  return {&accumulate<Shape, false>, &accumulate<Shape, true>, &accumulate_pair<Shape, false>,
-          &accumulate_pair<Shape, true>};
+  return {&accumulate<Shape, false>, &accumulate<Shape, true>, &accumulate_group<Shape, false>,
+          &accumulate_group<Shape, true>};
 #else
   // With 2 or 4 lanes pass 2 dominates, and sharing pass 1 measured 11–13 % slower (SSE2,
   // N = 10³ and 10⁴): these sets take every query alone.

@@ -103,18 +103,20 @@ TEST_CASE("every instruction set this CPU runs agrees with the baseline (SSE2) t
   CHECK_THROWS_AS(est.use_instruction_set("neon"), InvalidArgument);
 }
 
-// The particle sums take queries in pairs through one support pass over the union of their
-// ranges; the point sums take them one by one. Same estimator, same search, every instruction
-// set: the same pairs (the count exactly) and the same values to rounding. N is odd, so the
-// last particle goes down the single path as well.
-TEST_CASE("queries summed in pairs match queries summed one by one") {
+// The particle sums take queries in groups of pair_sums::group_size through one support pass
+// and one gather over the union of their ranges, each query summing only its own (tagged) pairs;
+// the point sums take them one by one. Same estimator, same search, every instruction set: the
+// same pairs (the count exactly) and the same values to rounding. N = 3003 is not a multiple of
+// the group size, so the last queries go down the single path as well.
+TEST_CASE("queries summed in groups match queries summed one by one") {
   for (KernelKind kind : all_kinds) {
     const std::string kind_name = to_string(kind);
     CAPTURE(kind_name);
     for (const char* isa : {"sse2", "avx2", "avx512"}) {
       if (pair_sums::find_range_functions(isa) == nullptr) continue;
       CAPTURE(std::string(isa));
-      ParticleStore paired = mixed_state(3001, 16);
+      static_assert(3003 % pair_sums::group_size != 0);
+      ParticleStore paired = mixed_state(3003, 16);
       CellListSearch search;
       search.build(paired);
       DensityEstimator est(kind);
