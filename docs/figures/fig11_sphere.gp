@@ -9,7 +9,7 @@ unset key
 set xrange [-1.05:1.05]
 set yrange [-1.05:1.05]
 set palette rgbformulae 33,13,10
-set cbrange [0:1.53545]
+set cbrange [0:1.52963]
 set cblabel 'ψ'
 set parametric
 set trange [0:2*pi]
