@@ -177,11 +177,11 @@ void DensityEstimator::run_at_particles(const Search& search, ParticleStore& sto
     }
     return static_cast<std::uint64_t>(s.pairs);
   };
-  // Queries go in fixed groups (4m … 4m + 3) — store neighbours, so after a search's build
-  // mostly of one cell — that share one pass 1 and one gather (pair_sums.hpp, AVX-512). The
-  // grouping depends on the index alone, never on the thread. Dynamic chunks: neighbour counts
-  // vary a lot across a nematic state. Integer pair counts make the only cross-thread reduction
-  // order-independent.
+  // Queries go in fixed groups of pair_sums::group_size consecutive indices — store neighbours,
+  // so after a search's build mostly of one or two cells — that share one pass 1 and one gather
+  // (pair_sums.hpp, AVX-512). The grouping depends on the index alone, never on the thread.
+  // Dynamic chunks: neighbour counts vary a lot across a nematic state. Integer pair counts make
+  // the only cross-thread reduction order-independent.
   constexpr auto group = static_cast<std::ptrdiff_t>(pair_sums::group_size);
   const std::ptrdiff_t groups = (n + group - 1) / group;
 #pragma omp parallel for schedule(dynamic, 8) reduction(+ : pairs)
