@@ -115,7 +115,8 @@ pair_sums::Sums query_sum(const Search& search, pair_sums::RangeFunction sum_ran
 
 /// The sums of a group of pair_sums::group_size queries (store neighbours, so nearly the same
 /// candidates) through one pass over the union of their ranges. The library's searches name a
-/// query's ranges sorted and disjoint, so the union is a linear merge per query. A query whose
+/// query's ranges sorted and disjoint, so the union is a linear merge per query (or one walk
+/// of the search, where it offers that). A query whose
 /// ranges are not (another search), or that has more than fit (none measured), sends the whole
 /// group down the single path instead: a candidate in two overlapping ranges would otherwise
 /// count twice.
@@ -124,6 +125,24 @@ void query_group_sum(const Search& search, pair_sums::RangeFunction sum_range,
                      pair_sums::GroupRangeFunction sum_group, const pair_sums::Sources& src, const double* u,
                      pair_sums::Sums* out) {
   constexpr std::size_t capacity = 64, group = pair_sums::group_size;
+  // A search that finds a group's candidates in one walk (CellListSearch) is asked first; one
+  // that cannot for this group (it says so), or names more ranges than fit, leaves it to the
+  // per-query walks and merges below.
+  if constexpr (requires(const double* p) {
+                  search.for_each_candidate_range_of_group(p, group, [](std::size_t, std::size_t) {});
+                }) {
+    pair_sums::SlotRange ranges[2 * capacity]{};
+    std::size_t n = 0;
+    bool overflow = false;
+    const bool found = search.for_each_candidate_range_of_group(u, group, [&](std::size_t begin, std::size_t end) {
+      if (n == 2 * capacity) overflow = true;
+      else ranges[n++] = {begin, end};
+    });
+    if (found && !overflow) {
+      if (n > 0) sum_group(src, ranges, n, u, out);
+      return;
+    }
+  }
   pair_sums::SlotRange own[capacity]{}, merged[2][group * capacity]{};
   std::size_t n = 0;
   bool single = false;

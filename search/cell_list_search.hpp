@@ -61,6 +61,46 @@ class CellListSearch {
     }
   }
 
+  /// The same for a group of `count` points at once (coordinates u[3k], u[3k + 1], u[3k + 2]):
+  /// disjoint, increasing ranges that contain every real and ghost neighbour of each of them,
+  /// found in one walk over the cells that meet the union of their windows (the points' bounding
+  /// box, widened by each class's reach). Returns false, having called nothing, when the group
+  /// spreads over more than max_group_cells cells of some class along an axis (store neighbours
+  /// at a class boundary, say); the caller then takes the points one by one.
+  template <class F>
+  bool for_each_candidate_range_of_group(const double* u, std::size_t count, F&& f) const {
+    Box real_box, ghost_box;
+    for (std::size_t k = 0; k < count; ++k) {
+      const double q0 = frame_[0] * u[3 * k] + frame_[1] * u[3 * k + 1] + frame_[2] * u[3 * k + 2];
+      const double q1 = frame_[3] * u[3 * k] + frame_[4] * u[3 * k + 1] + frame_[5] * u[3 * k + 2];
+      const double q2 = frame_[6] * u[3 * k] + frame_[7] * u[3 * k + 1] + frame_[8] * u[3 * k + 2];
+      // Folded as the store is binned: u and −u have the same candidates (real and ghost swap),
+      // and store neighbours in one cell may be antipodes unfolded.
+      const double f = q2 < 0.0 ? -1.0 : 1.0;
+      real_box.add(f * q0, f * q1, f * q2);
+      ghost_box.add(-f * q0, -f * q1, -f * q2);
+    }
+    // Every class's windows are checked first, so that nothing is emitted for a group that
+    // falls back.
+    for (int k = 0; k < classes_; ++k) {
+      const Grid& g = grid_[k];
+      if (g.cells > 0 && !g.flat && !(box_fits(g, real_box) && box_fits(g, ghost_box))) return false;
+    }
+    Range real[max_group_rows], ghost[max_group_rows];
+    for (int k = 0; k < classes_; ++k) {
+      const Grid& g = grid_[k];
+      if (g.cells == 0) continue;
+      if (g.flat) {
+        if (box_near(g, real_box) || box_near(g, ghost_box)) f(g.slot_begin, g.slot_end);
+        continue;
+      }
+      const int nr = rows_near_box(g, real_box, real);
+      const int ng = rows_near_box(g, ghost_box, ghost);
+      emit_merged(real, nr, ghost, ng, f);
+    }
+    return true;
+  }
+
   /// All real and ghost pairs of every particle of the (built, same-order) store.
   NeighbourList neighbour_list(const ParticleStore& store) const;
   /// Same, into `out`, reusing its capacity (no page faults when called every step).
@@ -79,8 +119,21 @@ class CellListSearch {
   static constexpr int cells_per_reach = 2;
   static constexpr int max_rows = (2 * cells_per_reach + 1) * (2 * cells_per_reach + 1);
 
+  // A group's window may be wider than one point's by the group's extent: up to this many cells
+  // along an axis (one point's window meets at most 2·cells_per_reach + 1).
+  static constexpr int max_group_cells = 2 * cells_per_reach + 3;
+  static constexpr int max_group_rows = max_group_cells * max_group_cells;
+
   struct Range {
     std::size_t begin, end;
+  };
+  // The frame coordinates' bounding box of a group of points (one point: lo = hi).
+  struct Box {
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    void add(double q0, double q1, double q2) noexcept {
+      const double q[3] = {q0, q1, q2};
+      for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], q[d]), hi[d] = std::max(hi[d], q[d]);
+    }
   };
   struct Grid {
     std::array<double, 3> lo{};
@@ -99,15 +152,22 @@ class CellListSearch {
   // Whether the window of half-width reach around q meets the class's grid box.
   static bool box_near(const Grid& g, double q0, double q1, double q2) noexcept {
     int c0, c1;
-    return axis_window(q2, g.reach, g.lo[2], g.inv_edge, g.n[2], c0, c1) &&
-           axis_window(q1, g.reach, g.lo[1], g.inv_edge, g.n[1], c0, c1) &&
-           axis_window(q0, g.reach, g.lo[0], g.inv_edge, g.n[0], c0, c1);
+    return axis_window(q2, q2, g.reach, g.lo[2], g.inv_edge, g.n[2], c0, c1) &&
+           axis_window(q1, q1, g.reach, g.lo[1], g.inv_edge, g.n[1], c0, c1) &&
+           axis_window(q0, q0, g.reach, g.lo[0], g.inv_edge, g.n[0], c0, c1);
+  }
+  static bool box_near(const Grid& g, const Box& b) noexcept {
+    int c0, c1;
+    for (int d = 0; d < 3; ++d)
+      if (!axis_window(b.lo[d], b.hi[d], g.reach, g.lo[d], g.inv_edge, g.n[d], c0, c1)) return false;
+    return true;
   }
 
-  // Cells c0..c1 along one axis that meet [q − r, q + r]; false if the window misses the grid.
-  static bool axis_window(double q, double r, double lo, double inv_edge, int n, int& c0, int& c1) noexcept {
-    const double t0 = (q - r - lo) * inv_edge;
-    const double t1 = (q + r - lo) * inv_edge;
+  // Cells c0..c1 along one axis that meet [q_lo − r, q_hi + r]; false if the window misses the grid.
+  static bool axis_window(double q_lo, double q_hi, double r, double lo, double inv_edge, int n, int& c0,
+                          int& c1) noexcept {
+    const double t0 = (q_lo - r - lo) * inv_edge;
+    const double t1 = (q_hi + r - lo) * inv_edge;
     if (!(t1 >= 0.0) || !(t0 <= n)) return false;  // also rejects NaN
     c0 = t0 <= 0.0 ? 0 : std::min(static_cast<int>(t0), n - 1);
     c1 = t1 >= n ? n - 1 : static_cast<int>(t1);
@@ -116,9 +176,29 @@ class CellListSearch {
 
   int rows_near(const Grid& g, double q0, double q1, double q2, Range* out) const noexcept {
     int a0, b0, a1, b1, a2, b2;
-    if (!axis_window(q2, g.reach, g.lo[2], g.inv_edge, g.n[2], a2, b2)) return 0;
-    if (!axis_window(q1, g.reach, g.lo[1], g.inv_edge, g.n[1], a1, b1)) return 0;
-    if (!axis_window(q0, g.reach, g.lo[0], g.inv_edge, g.n[0], a0, b0)) return 0;
+    if (!axis_window(q2, q2, g.reach, g.lo[2], g.inv_edge, g.n[2], a2, b2)) return 0;
+    if (!axis_window(q1, q1, g.reach, g.lo[1], g.inv_edge, g.n[1], a1, b1)) return 0;
+    if (!axis_window(q0, q0, g.reach, g.lo[0], g.inv_edge, g.n[0], a0, b0)) return 0;
+    return cell_rows(g, a0, b0, a1, b1, a2, b2, out);
+  }
+  // Whether a group's window meets at most max_group_cells cells of the grid along every axis.
+  static bool box_fits(const Grid& g, const Box& b) noexcept {
+    for (int d = 0; d < 3; ++d) {
+      int c0, c1;
+      if (axis_window(b.lo[d], b.hi[d], g.reach, g.lo[d], g.inv_edge, g.n[d], c0, c1) && c1 - c0 >= max_group_cells)
+        return false;
+    }
+    return true;
+  }
+  // The rows of a group's box (box_fits must hold, so that they fit in max_group_rows).
+  int rows_near_box(const Grid& g, const Box& b, Range* out) const noexcept {
+    int a[3], e[3];
+    for (int d = 2; d >= 0; --d)
+      if (!axis_window(b.lo[d], b.hi[d], g.reach, g.lo[d], g.inv_edge, g.n[d], a[d], e[d])) return 0;
+    return cell_rows(g, a[0], e[0], a[1], e[1], a[2], e[2], out);
+  }
+  // The nonempty rows of cells a0..b0 along axis 0, for each (c1, c2) in a1..b1 × a2..b2.
+  int cell_rows(const Grid& g, int a0, int b0, int a1, int b1, int a2, int b2, Range* out) const noexcept {
     const std::uint32_t* start = cell_start_.data();
     int m = 0;
     for (int c2 = a2; c2 <= b2; ++c2)

@@ -12,6 +12,10 @@
 // force finds, each row in increasing slot order. Searches are exact: there is no approximation
 // and so no order of accuracy; the tests demand equality with the defining predicate.
 // A search must be rebuilt after positions or widths change (build() is also what reorders).
+// Optional (CellListSearch has it; the density sums use it where it exists):
+//   template <class F> bool for_each_candidate_range_of_group(const double* u, std::size_t count, F&& f) const;
+// the same ranges' guarantee for each of `count` points at once, in one walk, or false (and no
+// call of f) where the search declines the group.
 #include <variant>
 
 #include "search/brute_force_search.hpp"
