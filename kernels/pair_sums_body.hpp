@@ -14,8 +14,9 @@
 // take queries in groups of pair_sums::group_size store neighbours, so the 4 loads of a
 // candidate serve the whole group's support tests, and one compress keeps the union of the
 // group's pairs, each slot tagged with the queries it belongs to).
-// Per kept pair (pass 2, lanes all valid): 5 gathered loads ({1/h_j, w_j} side by side; on the
-// group path once per group, not per query), u·u_j again for the sign fold (3 FMA, 2 bit ops),
+// Per kept pair (pass 2, full vectors; on the group path over the group's union, the other
+// queries' lanes weighted 0): 5 gathered loads ({1/h_j, w_j} side by side; on the group path
+// once per group, not per query), u·u_j again for the sign fold (3 FMA, 2 bit ops),
 // chord (3 FMA + 3 FMA); cusp/spline: θ/h from c and c² (the degree-19 polynomial of
 // fast_math.hpp in c² by Estrin, ≈ 24 FMA/mul on a chain 5 deep, beside √c²), sin θ =
 // √(c² − c⁴/4) and one division for w_j/(h_j sin θ), the shape (≈ 5 FMA, spline 2 blends),
@@ -202,6 +203,7 @@ inline constexpr std::size_t batch = 512;
 // The group sums tag each kept slot with the queries that keep it: bit 62 − q for query q.
 inline constexpr std::int64_t query_tag(std::size_t q) noexcept { return std::int64_t{1} << (62 - q); }
 inline constexpr std::int64_t slot_bits = query_tag(group_size - 1) - 1;
+static_assert(group_size >= 2 && group_size <= 8, "one tag bit per query, below bit 63; slots keep 55 bits or more");
 
 /// The kept pairs of a query awaiting pass 2: their slots, and the gathered source arrays. Room
 /// for `batch` plus five vectors: up to four appends between flush tests once the count is just
