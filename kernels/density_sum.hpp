@@ -114,11 +114,12 @@ pair_sums::Sums query_sum(const Search& search, pair_sums::RangeFunction sum_ran
 }
 
 /// The sums of a group of pair_sums::group_size queries (store neighbours, so nearly the same
-/// candidates) through one pass over the union of their ranges: one walk of the search where it
-/// offers that, else a linear merge per query (the library's searches name a query's ranges
-/// sorted and disjoint). A query whose ranges are not (another search), or that has more than
-/// fit (none measured), sends the whole group down the single path instead: a candidate in two
-/// overlapping ranges would otherwise count twice.
+/// candidates) through one pass over the union of their ranges. The library's searches name a
+/// query's ranges sorted and disjoint, so the union is a linear merge per query (or one walk
+/// of the search, where it offers that). A query whose
+/// ranges are not (another search), or that has more than fit (none measured), sends the whole
+/// group down the single path instead: a candidate in two overlapping ranges would otherwise
+/// count twice.
 template <class Search>
 void query_group_sum(const Search& search, pair_sums::RangeFunction sum_range,
                      pair_sums::GroupRangeFunction sum_group, const pair_sums::Sources& src, const double* u,

@@ -45,12 +45,20 @@ class CellListSearch {
     const double q0 = frame_[0] * ux + frame_[1] * uy + frame_[2] * uz;
     const double q1 = frame_[3] * ux + frame_[4] * uy + frame_[5] * uz;
     const double q2 = frame_[6] * ux + frame_[7] * uy + frame_[8] * uz;
-    Box real_box, ghost_box;
-    real_box.add(q0, q1, q2);
-    ghost_box.add(-q0, -q1, -q2);
-    // One point's window meets at most 2·cells_per_reach + 1 cells along an axis: max_rows rows.
     Range real[max_rows], ghost[max_rows];
-    walk(real_box, ghost_box, real, ghost, f);
+    for (int k = 0; k < classes_; ++k) {
+      const Grid& g = grid_[k];
+      if (g.cells == 0) continue;
+      if (g.flat) {
+        // A sparse class is cheaper to hand over whole (its few members are rejected by one
+        // dot product each) than to walk up to 50 rows of mostly empty cells.
+        if (box_near(g, q0, q1, q2) || box_near(g, -q0, -q1, -q2)) f(g.slot_begin, g.slot_end);
+        continue;
+      }
+      const int nr = rows_near(g, q0, q1, q2, real);
+      const int ng = rows_near(g, -q0, -q1, -q2, ghost);
+      emit_merged(real, nr, ghost, ng, f);
+    }
   }
 
   /// The same for a group of `count` points at once (coordinates u[3k], u[3k + 1], u[3k + 2]):
@@ -79,7 +87,17 @@ class CellListSearch {
       if (g.cells > 0 && !g.flat && !(box_fits(g, real_box) && box_fits(g, ghost_box))) return false;
     }
     Range real[max_group_rows], ghost[max_group_rows];
-    walk(real_box, ghost_box, real, ghost, f);
+    for (int k = 0; k < classes_; ++k) {
+      const Grid& g = grid_[k];
+      if (g.cells == 0) continue;
+      if (g.flat) {
+        if (box_near(g, real_box) || box_near(g, ghost_box)) f(g.slot_begin, g.slot_end);
+        continue;
+      }
+      const int nr = rows_near_box(g, real_box, real);
+      const int ng = rows_near_box(g, ghost_box, ghost);
+      emit_merged(real, nr, ghost, ng, f);
+    }
     return true;
   }
 
@@ -131,26 +149,13 @@ class CellListSearch {
   // Members up to which a class is handed to the sums whole (header comment).
   static constexpr std::size_t flat_class_members = 128;
 
-  // The ranges of every class for the windows of a real and a ghost box, each class's merged;
-  // `real` and `ghost` hold the rows of one class (room for the boxes' windows).
-  template <class F>
-  void walk(const Box& real_box, const Box& ghost_box, Range* real, Range* ghost, F& f) const {
-    for (int k = 0; k < classes_; ++k) {
-      const Grid& g = grid_[k];
-      if (g.cells == 0) continue;
-      if (g.flat) {
-        // A sparse class is cheaper to hand over whole (its few members are rejected by one
-        // dot product each) than to walk up to 50 rows of mostly empty cells.
-        if (box_near(g, real_box) || box_near(g, ghost_box)) f(g.slot_begin, g.slot_end);
-        continue;
-      }
-      const int nr = rows_near(g, real_box, real);
-      const int ng = rows_near(g, ghost_box, ghost);
-      emit_merged(real, nr, ghost, ng, f);
-    }
+  // Whether the window of half-width reach around q meets the class's grid box.
+  static bool box_near(const Grid& g, double q0, double q1, double q2) noexcept {
+    int c0, c1;
+    return axis_window(q2, q2, g.reach, g.lo[2], g.inv_edge, g.n[2], c0, c1) &&
+           axis_window(q1, q1, g.reach, g.lo[1], g.inv_edge, g.n[1], c0, c1) &&
+           axis_window(q0, q0, g.reach, g.lo[0], g.inv_edge, g.n[0], c0, c1);
   }
-
-  // Whether the window of half-width reach around the box meets the class's grid box.
   static bool box_near(const Grid& g, const Box& b) noexcept {
     int c0, c1;
     for (int d = 0; d < 3; ++d)
@@ -169,6 +174,13 @@ class CellListSearch {
     return true;
   }
 
+  int rows_near(const Grid& g, double q0, double q1, double q2, Range* out) const noexcept {
+    int a0, b0, a1, b1, a2, b2;
+    if (!axis_window(q2, q2, g.reach, g.lo[2], g.inv_edge, g.n[2], a2, b2)) return 0;
+    if (!axis_window(q1, q1, g.reach, g.lo[1], g.inv_edge, g.n[1], a1, b1)) return 0;
+    if (!axis_window(q0, q0, g.reach, g.lo[0], g.inv_edge, g.n[0], a0, b0)) return 0;
+    return cell_rows(g, a0, b0, a1, b1, a2, b2, out);
+  }
   // Whether a group's window meets at most max_group_cells cells of the grid along every axis.
   static bool box_fits(const Grid& g, const Box& b) noexcept {
     for (int d = 0; d < 3; ++d) {
@@ -178,22 +190,24 @@ class CellListSearch {
     }
     return true;
   }
-
-  // The nonempty cell rows along axis 0 that meet the box's window (a point's: at most max_rows;
-  // a group's, where box_fits holds: at most max_group_rows).
-  int rows_near(const Grid& g, const Box& b, Range* out) const noexcept {
+  // The rows of a group's box (box_fits must hold, so that they fit in max_group_rows).
+  int rows_near_box(const Grid& g, const Box& b, Range* out) const noexcept {
     int a[3], e[3];
     for (int d = 2; d >= 0; --d)
       if (!axis_window(b.lo[d], b.hi[d], g.reach, g.lo[d], g.inv_edge, g.n[d], a[d], e[d])) return 0;
+    return cell_rows(g, a[0], e[0], a[1], e[1], a[2], e[2], out);
+  }
+  // The nonempty rows of cells a0..b0 along axis 0, for each (c1, c2) in a1..b1 × a2..b2.
+  int cell_rows(const Grid& g, int a0, int b0, int a1, int b1, int a2, int b2, Range* out) const noexcept {
     const std::uint32_t* start = cell_start_.data();
     int m = 0;
-    for (int c2 = a[2]; c2 <= e[2]; ++c2)
-      for (int c1 = a[1]; c1 <= e[1]; ++c1) {
+    for (int c2 = a2; c2 <= b2; ++c2)
+      for (int c1 = a1; c1 <= b1; ++c1) {
         const std::size_t row =
             g.first_cell + (static_cast<std::size_t>(c2) * static_cast<std::size_t>(g.n[1]) + static_cast<std::size_t>(c1)) *
                                static_cast<std::size_t>(g.n[0]);
-        const std::size_t begin = start[row + static_cast<std::size_t>(a[0])];
-        const std::size_t end = start[row + static_cast<std::size_t>(e[0]) + 1];
+        const std::size_t begin = start[row + static_cast<std::size_t>(a0)];
+        const std::size_t end = start[row + static_cast<std::size_t>(b0) + 1];
         if (begin < end) out[m++] = {begin, end};
       }
     return m;
