@@ -118,6 +118,17 @@ struct Accumulators {
   return vabs(d) > load(cos_support);
 }
 
+#if KINSPH_PAIR_LANES == 8
+/// The same test on AVX-512, for candidates already loaded, straight into a mask register.
+[[gnu::always_inline]] inline __mmask8 support_keep(Vec ux, Vec uy, Vec uz, __m512d x, __m512d y, __m512d z,
+                                                   __m512d cos_support) noexcept {
+  const __m512d d = _mm512_fmadd_pd(reinterpret_cast<__m512d>(uz), z,
+                                    _mm512_fmadd_pd(reinterpret_cast<__m512d>(uy), y,
+                                                    _mm512_mul_pd(reinterpret_cast<__m512d>(ux), x)));
+  return _mm512_cmp_pd_mask(_mm512_abs_pd(d), cos_support, _CMP_GT_OQ);
+}
+#endif
+
 /// Append the slots j + l of the lanes l set in `keep` to idx[count...] (branch-free; may write
 /// up to `lanes` entries past the new count, which the buffers leave room for).
 #if KINSPH_PAIR_LANES == 8
@@ -227,6 +238,17 @@ struct KeptBuffer {
       inv[k] = src.scale_weight[2 * s], w[k] = src.scale_weight[2 * s + 1];
     }
   }
+  /// Gathers all `count` kept sources and pads them to whole vectors: zero positions, weights and
+  /// slots (untagged) in the last vector's empty lanes, which then add nothing. The buffers have
+  /// room past any final count, so one zero vector per array does it (no memset). Returns the
+  /// padded count.
+  [[gnu::always_inline]] std::size_t gather_padded(const Sources& src) noexcept {
+    gather(src, 0, count);
+    const Vec zero{};
+    for (double* a : {x, y, z, inv, w}) __builtin_memcpy(a + count, &zero, sizeof zero);
+    __builtin_memcpy(idx + count, &zero, sizeof zero);
+    return (count + lanes - 1) / lanes * lanes;
+  }
   [[gnu::always_inline]] void move_tail(std::size_t from) noexcept {
     for (std::size_t k = from; k < count; ++k) idx[k - from] = idx[k];
     count -= from;
@@ -275,22 +297,14 @@ struct QuerySums {
   /// The last partial vector (padding lanes carry weight 0 and a finite position, and add
   /// nothing), then the lanes summed once, in a fixed order.
   [[gnu::always_inline]] void finish(const Sources& src, Sums& out) noexcept {
-    const std::size_t n = buf.count, padded = (n + lanes - 1) / lanes * lanes;
-    buf.gather(src, 0, n);
-    // One zero vector per array at the end (the buffers have room past any final count): no memset.
-    const Vec zero{};
-    for (double* a : {buf.x, buf.y, buf.z, buf.inv, buf.w}) __builtin_memcpy(a + n, &zero, sizeof zero);
-    evaluate(padded);
-    kept += n;
+    evaluate(buf.gather_padded(src));
+    kept += buf.count;
     add_lanes<Gradient>(acc, kept, out);
   }
 #if KINSPH_PAIR_LANES == 8
   /// Pass 1 for one vector of candidates (positions, cos 2h_j; filter_ranges loads them).
   [[gnu::always_inline]] void test(std::size_t j, __m512d x, __m512d y, __m512d z, __m512d cs) noexcept {
-    const __m512d d = _mm512_fmadd_pd(reinterpret_cast<__m512d>(uz), z,
-                                      _mm512_fmadd_pd(reinterpret_cast<__m512d>(uy), y,
-                                                      _mm512_mul_pd(reinterpret_cast<__m512d>(ux), x)));
-    buf.append(_mm512_cmp_pd_mask(_mm512_abs_pd(d), cs, _CMP_GT_OQ), j);
+    buf.append(support_keep(ux, uy, uz, x, y, z, cs), j);
   }
 #endif
 };
@@ -299,10 +313,11 @@ struct QuerySums {
 /// A group of queries' side of the sums when they share pass 1 (AVX-512): one kept buffer holds
 /// the union of their pairs, each slot tagged with the queries that keep it, and is gathered
 /// once; pass 2 then runs over it once per query with the other queries' lanes weighted 0.
-/// Store neighbours' supports overlap (each of two keeps ~96 % of their union, Watson κ = 50,
-/// N = 10³–10⁵), so this evaluates a few per cent more lanes than separate buffers but loads,
-/// tests and compacts each candidate vector once for the group and gathers each shared source
-/// once instead of once per query (the gather was a quarter of the pass for single queries).
+/// Store neighbours' supports overlap, but not wholly: the union of 8 holds 1.31–1.36× their
+/// own pairs (Watson κ = 50, N = 10³–10⁵; of 2: 1.10×), so pass 2 evaluates that many more lanes.
+/// In exchange each candidate vector is loaded, tested and compacted once for the group, and
+/// each shared source gathered once instead of once per query (the gather was a quarter of the
+/// pass for single queries); measured, groups of 8 beat pairs by ≈ 15–20 % (docs/benchmarks.md).
 /// Each query's pairs are summed in the union's order, a function of the index alone.
 template <class Shape, bool Gradient, std::size_t Q>
 struct QueryGroupSums {
@@ -319,10 +334,7 @@ struct QueryGroupSums {
     __m512i tagged = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(j)), _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0));
     __mmask8 keep = 0;
     for (std::size_t q = 0; q < Q; ++q) {
-      const __m512d d = _mm512_fmadd_pd(reinterpret_cast<__m512d>(qz[q]), z,
-                                        _mm512_fmadd_pd(reinterpret_cast<__m512d>(qy[q]), y,
-                                                        _mm512_mul_pd(reinterpret_cast<__m512d>(qx[q]), x)));
-      const __mmask8 k = _mm512_cmp_pd_mask(_mm512_abs_pd(d), cs, _CMP_GT_OQ);
+      const __mmask8 k = support_keep(qx[q], qy[q], qz[q], x, y, z, cs);
       tagged = _mm512_mask_or_epi64(tagged, k, tagged, _mm512_set1_epi64(query_tag(q)));
       keep = _kor_mask8(keep, k);
     }
@@ -353,13 +365,7 @@ struct QueryGroupSums {
     buf.move_tail(full);
   }
   [[gnu::always_inline]] void finish(const Sources& src, Sums* out) noexcept {
-    const std::size_t n = buf.count, padded = (n + lanes - 1) / lanes * lanes;
-    buf.gather(src, 0, n);
-    // Zero padding, slots untagged: the padding lanes are no query's.
-    const Vec zero{};
-    for (double* a : {buf.x, buf.y, buf.z, buf.inv, buf.w}) __builtin_memcpy(a + n, &zero, sizeof zero);
-    __builtin_memcpy(buf.idx + n, &zero, sizeof zero);
-    evaluate(padded);
+    evaluate(buf.gather_padded(src));  // the padding's untagged slots are no query's
     for (std::size_t q = 0; q < Q; ++q) add_lanes<Gradient>(acc[q], kept[q], out[q]);
   }
 };
@@ -451,8 +457,9 @@ constexpr ShapeFunctions shape_functions() {
   return {&accumulate<Shape, false>, &accumulate<Shape, true>, &accumulate_group<Shape, false>,
           &accumulate_group<Shape, true>};
 #else
-  // With 2 or 4 lanes pass 2 dominates, and sharing pass 1 measured 11–13 % slower (SSE2,
-  // N = 10³ and 10⁴): these sets take every query alone.
+  // The group path needs AVX-512's register compress and mask registers. (With 2 or 4 lanes
+  // pass 2 dominates anyway: an earlier form that shared pass 1 between two queries measured
+  // 11–13 % slower on SSE2, N = 10³ and 10⁴.) These sets take every query alone.
   return {&accumulate<Shape, false>, &accumulate<Shape, true>, nullptr, nullptr};
 #endif
 }
