@@ -14,7 +14,9 @@
 // Usage: time_to_accuracy [--case elongation|shear|all] [--out DIR] [--threads 2]
 //          [--sph-N 300,1000] [--sph-neighbours 30,60] [--sph-dt-fraction 0.5,0.2] [--sph-tol 1e-3,1e-4]
 //          [--sph-integrators euler,heun,rk4,adaptive]
-//          [--sph-init fibonacci,isotropic] [--sph-pilot previous,lagged] [--bd-N 1000,10000] [--bd-dt 0.01,0.003] [--levels 1e-2,3e-3,1e-3]
+//          [--sph-init fibonacci,isotropic] [--sph-pilot previous,lagged,bingham] [--sph-width adaptive,fixed]
+//          [--sph-kernel cusp,spline,wendland] [--sph-richardson 2] [--bd-N 1000,10000] [--bd-dt 0.01,0.003]
+//          [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
 // H of an SPH run is chosen from its neighbour count: a particle sees ≈ 2 N H² real + ghost sources.
 // Fixed-step SPH runs take dt = fraction × SphSolver::stable_step() of the start; in the CSV an
 // adaptive run's dt column holds −tol.
@@ -35,6 +37,7 @@
 #include <string>
 #include <vector>
 
+#include "kinsph/solvers/accuracy/richardson.hpp"
 #include "kinsph/solvers/accuracy/uu_error.hpp"
 #include "kinsph/solvers/bd/brownian_solver.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
@@ -81,28 +84,36 @@ std::vector<Eigen::Matrix3d> trajectory(const std::function<std::unique_ptr<Solv
 
 struct Run {
   std::string method, integrator = "-", init, pilot = "-";
-  std::string kernel = "-";
+  std::string kernel = "-", width = "-";
   std::size_t N = 0;
   double H = 0, neighbours = 0, dt = 0;
   double wall = 0, cpu = 0, error = NAN;
   std::string status = "ok";
 };
 
-void timed(Run& r, const std::function<std::unique_ptr<Solver>()>& make, double t_end,
-           const std::vector<Eigen::Matrix3d>& oracle) {
+void print_run(const Run& r) {
+  std::fprintf(stderr, "  %-4s N=%-7zu H=%-7.4f dt=%-7g %-6s %-9s %-8s %-8s err=%.3e wall=%.2fs cpu=%.2fs %s\n",
+               r.method.c_str(), r.N, r.H, r.dt, r.integrator.c_str(), r.init.c_str(), r.kernel.c_str(),
+               r.width.c_str(), r.error, r.wall, r.cpu, r.status.c_str());
+}
+
+// Runs and scores one trajectory; returns it (empty if the run failed).
+std::vector<Eigen::Matrix3d> timed(Run& r, const std::function<std::unique_ptr<Solver>()>& make, double t_end,
+                                   const std::vector<Eigen::Matrix3d>& oracle) {
   const double c0 = cpu_seconds();
   const auto w0 = std::chrono::steady_clock::now();
+  std::vector<Eigen::Matrix3d> uu;
   try {
-    const auto uu = trajectory(make, t_end);
+    uu = trajectory(make, t_end);
     r.error = rms_uu_error(uu, oracle);
   } catch (const std::exception& e) {
     r.status = "failed";  // divergence of a too-large step: not a point of the front
+    uu.clear();
   }
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   r.cpu = cpu_seconds() - c0;
-  std::fprintf(stderr, "  %-4s N=%-7zu H=%-7.4f dt=%-7g %-6s %-9s %-8s err=%.3e wall=%.2fs cpu=%.2fs %s\n",
-               r.method.c_str(), r.N, r.H, r.dt, r.integrator.c_str(), r.init.c_str(), r.kernel.c_str(),
-               r.error, r.wall, r.cpu, r.status.c_str());
+  print_run(r);
+  return uu;
 }
 
 // Runs of `method` that no other run of it beats in both cost (wall) and error, by cost.
@@ -124,11 +135,11 @@ std::vector<Run> pareto_front(const std::vector<Run>& runs, const std::string& m
 void write_runs(const std::string& path, const std::vector<Run>& runs) {
   std::ofstream out(path);
   out.precision(8);
-  out << "method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status,pilot,kernel\n";
+  out << "method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status,pilot,kernel,width\n";
   for (const auto& r : runs)
     out << r.method << ',' << r.N << ',' << r.H << ',' << r.neighbours << ',' << r.dt << ',' << r.integrator << ','
         << r.init << ',' << r.wall << ',' << r.cpu << ',' << r.error << ',' << r.status << ',' << r.pilot << ','
-        << r.kernel << '\n';
+        << r.kernel << ',' << r.width << '\n';
 }
 
 struct Grid {
@@ -140,6 +151,10 @@ struct Grid {
       sph_width{"adaptive"}, sph_kernel{"cusp"};
   std::vector<double> bd_N{1000, 10000, 100000}, bd_dt{0.01, 0.003};
   std::vector<double> levels{1e-2, 3e-3, 1e-3};
+  // > 1: each SPH run is also run at this many times its N (same neighbour count and step
+  // fraction) and the pair's Richardson extrapolation in 1/N is scored as method "sph-rx", its
+  // cost the sum of both runs (solvers/accuracy/richardson.hpp).
+  double sph_richardson = 0;
 };
 
 void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
@@ -158,11 +173,15 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
           for (const auto& pilot : g.sph_pilot)
           for (const auto& width : g.sph_width)
           for (const auto& kernel : g.sph_kernel) {
+           std::vector<Eigen::Matrix3d> coarse;
+           Run coarse_run;
+           for (const double n_run : {Nd, g.sph_richardson > 1 ? Nd * g.sph_richardson : 0.0}) {
+            if (n_run == 0) break;
             Run r;
             r.method = "sph";
-            r.N = static_cast<std::size_t>(Nd);
+            r.N = static_cast<std::size_t>(n_run);
             r.neighbours = nb;
-            r.H = std::min(0.75, std::sqrt(nb / (2.0 * Nd)));
+            r.H = std::min(0.75, std::sqrt(nb / (2.0 * n_run)));
             r.integrator = integrator;
             r.init = init;
             SphOptions o;
@@ -175,6 +194,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
             o.kernel = parse_kernel_kind(kernel);
             r.kernel = kernel;
             r.pilot = pilot;
+            r.width = width;
             if (o.integrator == IntegratorKind::adaptive) {
               o.tol = knob;
               o.dt = 1e-3;  // first trial step only
@@ -183,14 +203,36 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
               o.dt = knob * SphSolver(c.model, o).stable_step();  // probe, outside the timed region
               r.dt = o.dt;
             }
-            timed(r,
-                  [&] {
-                    auto s = std::make_unique<SphSolver>(c.model, o);
-                    s->on_warning = {};
-                    return s;
-                  },
-                  c.t_end, oracle);
-            runs.push_back(r);
+            auto uu = timed(r,
+                            [&] {
+                              auto s = std::make_unique<SphSolver>(c.model, o);
+                              s->on_warning = {};
+                              return s;
+                            },
+                            c.t_end, oracle);
+            // The coarse run of a Richardson pair is a grid point of its own only if that N is
+            // in the grid (it is: it is the loop's N); the fine one is added only through the pair.
+            if (n_run == Nd) {
+              runs.push_back(r);
+              coarse = std::move(uu);
+              coarse_run = r;
+            } else {
+              Run x = r;
+              x.method = "sph-rx";
+              x.N = coarse_run.N;  // the pair is named by its coarse run: N and N·ratio
+              x.H = coarse_run.H;
+              x.dt = coarse_run.dt;
+              x.wall = coarse_run.wall + r.wall;
+              x.cpu = coarse_run.cpu + r.cpu;
+              if (coarse.empty() || uu.empty()) {
+                x.status = "failed";
+              } else {
+                x.error = rms_uu_error(richardson_extrapolate(coarse, Nd, uu, n_run), oracle);
+              }
+              print_run(x);
+              runs.push_back(x);
+            }
+           }
           }
   for (const double Nd : g.bd_N)
     for (const double dt : g.bd_dt) {
@@ -208,7 +250,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
 
   write_runs(out_dir + "/runs_" + c.name + ".csv", runs);
   std::vector<Run> fronts;
-  for (const char* m : {"sph", "bd"})
+  for (const char* m : {"sph", "sph-rx", "bd"})
     for (const auto& r : pareto_front(runs, m)) fronts.push_back(r);
   write_runs(out_dir + "/pareto_" + c.name + ".csv", fronts);
 
@@ -217,19 +259,20 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const double level : g.levels) {
     const Run* best[2] = {nullptr, nullptr};
-    for (int m = 0; m < 2; ++m)
-      for (const auto& r : fronts)
-        if (r.method == (m == 0 ? "sph" : "bd") && r.error <= level) {
-          best[m] = &r;  // fronts are sorted by cost within a method: the first hit is the cheapest
-          break;
-        }
-    char cell[2][2][160];
+    // SPH's column: the cheaper of a plain run and an extrapolated pair (sph-rx) at this level.
+    for (const auto& r : fronts) {
+      const int m = r.method == "bd" ? 1 : 0;
+      if (r.error <= level && (best[m] == nullptr || r.wall < best[m]->wall)) best[m] = &r;
+    }
+    char cell[2][2][200];
     for (int m = 0; m < 2; ++m) {
       if (best[m]) {
         std::snprintf(cell[m][0], sizeof cell[m][0], "%.3g (%.3g)", best[m]->wall, best[m]->cpu);
         if (m == 0)
-          std::snprintf(cell[m][1], sizeof cell[m][1], "N=%zu H=%.3g dt=%g %s, pilot %s", best[m]->N, best[m]->H,
-                        best[m]->dt, best[m]->integrator.c_str(), best[m]->pilot.c_str());
+          std::snprintf(cell[m][1], sizeof cell[m][1], "%sN=%zu H=%.3g dt=%g %s, %s, %s widths, pilot %s",
+                        best[m]->method == "sph-rx" ? "extrapolated pair, " : "", best[m]->N, best[m]->H, best[m]->dt,
+                        best[m]->integrator.c_str(), best[m]->kernel.c_str(), best[m]->width.c_str(),
+                        best[m]->pilot.c_str());
         else
           std::snprintf(cell[m][1], sizeof cell[m][1], "N=%zu dt=%g", best[m]->N, best[m]->dt);
       } else {
@@ -268,6 +311,7 @@ int main(int argc, char** argv) {
       else if (a == "--sph-pilot") g.sph_pilot = split(v);
       else if (a == "--sph-width") g.sph_width = split(v);
       else if (a == "--sph-kernel") g.sph_kernel = split(v);
+      else if (a == "--sph-richardson") g.sph_richardson = std::stod(v);
       else if (a == "--U") custom.model.U = std::stod(v);
       else if (a == "--t-end") custom.t_end = std::stod(v);
       else if (a == "--kappa") {

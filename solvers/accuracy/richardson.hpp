@@ -1,0 +1,22 @@
+#pragma once
+// Richardson extrapolation across resolutions: two trajectories of one quantity at resolutions
+// n₁ < n₂ whose leading error is c·n^(−p) (the same c) combine to
+//   X∞ ≈ (n₂^p X₂ − n₁^p X₁) / (n₂^p − n₁^p),
+// which cancels that term and leaves the next one. For SPH at a fixed neighbour count with fixed
+// widths (H² = neighbours/(2N)) the kernel's smoothing bias is c·H² ∝ 1/N, so p = 1 in N; the
+// Heun step's O(dt²) error at dt ∝ H² is of the same order as the next term (H⁴), which is what
+// the extrapolated error then falls like (docs/benchmarks.md measures both). Adaptive widths add
+// a part that does not fall with N (same section), and the extrapolation does not remove it.
+#include <Eigen/Dense>
+#include <span>
+#include <vector>
+
+namespace kinsph {
+
+/// Sample by sample, (n₂^p X₂ − n₁^p X₁)/(n₂^p − n₁^p). InvalidArgument("samples") unless the two
+/// series have the same non-zero length, ("n") unless 0 < n₁ < n₂ (finite), ("p") unless p > 0.
+std::vector<Eigen::Matrix3d> richardson_extrapolate(std::span<const Eigen::Matrix3d> coarse, double n_coarse,
+                                                    std::span<const Eigen::Matrix3d> fine, double n_fine,
+                                                    double p = 1.0);
+
+}  // namespace kinsph

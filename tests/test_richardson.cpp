@@ -1,0 +1,84 @@
+// Richardson extrapolation in 1/N (solvers/accuracy/richardson.hpp): exact on a series with a
+// known error expansion, its argument checks, and the property it is used for — SPH with fixed
+// Wendland widths at a fixed neighbour count has an error ∝ 1/N (the kernel's H² bias), which
+// the extrapolation of an (N, 2N) pair removes.
+#include <doctest/doctest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <vector>
+
+#include "kinsph/core/errors.hpp"
+#include "kinsph/core/flow.hpp"
+#include "kinsph/solvers/accuracy/richardson.hpp"
+#include "kinsph/solvers/accuracy/uu_error.hpp"
+#include "kinsph/solvers/spectral/spectral_solver.hpp"
+#include "kinsph/solvers/sph/sph_solver.hpp"
+
+using namespace kinsph;
+
+TEST_CASE("richardson: X(n) = X + A/n + B/n² extrapolates to X − B/(2n²) from (n, 2n), p = 1") {
+  Eigen::Matrix3d X, A, B;
+  X << 0.5, 0.1, 0, 0.1, 0.3, 0.02, 0, 0.02, 0.2;
+  A << 1, -2, 0.5, -2, 3, 0, 0.5, 0, -4;
+  B << -3, 1, 0, 1, 2, 0.7, 0, 0.7, 1;
+  const double n = 400;
+  auto at = [&](double m) { return Eigen::Matrix3d(X + A / m + B / (m * m)); };
+  const std::vector<Eigen::Matrix3d> coarse{at(n), at(n)}, fine{at(2 * n), at(2 * n)};
+  const auto x = richardson_extrapolate(coarse, n, fine, 2 * n);
+  REQUIRE(x.size() == 2);
+  // (2n X(2n) − n X(n))/n = X + (B/(2n) − B/n)/n: the 1/n term cancels exactly.
+  CHECK((x[1] - (X - B / (2 * n * n))).norm() < 1e-15);
+  // p = 2 cancels a 1/n² term: X + A/n² from (n, 3n) gives X exactly.
+  const std::vector<Eigen::Matrix3d> c2{Eigen::Matrix3d(X + A / (n * n))}, f2{Eigen::Matrix3d(X + A / (9 * n * n))};
+  CHECK((richardson_extrapolate(c2, n, f2, 3 * n, 2.0)[0] - X).norm() < 1e-15);
+}
+
+TEST_CASE("richardson: bad arguments name the parameter") {
+  const std::vector<Eigen::Matrix3d> one(1, Eigen::Matrix3d::Identity()), two(2, Eigen::Matrix3d::Identity());
+  CHECK_THROWS_AS(richardson_extrapolate(one, 1, two, 2), InvalidArgument);
+  CHECK_THROWS_AS(richardson_extrapolate({}, 1, {}, 2), InvalidArgument);
+  CHECK_THROWS_AS(richardson_extrapolate(one, 2, one, 2), InvalidArgument);
+  CHECK_THROWS_AS(richardson_extrapolate(one, 0, one, 2), InvalidArgument);
+  CHECK_THROWS_AS(richardson_extrapolate(one, 1, one, 2, 0.0), InvalidArgument);
+  try {
+    richardson_extrapolate(one, 3, one, 2);
+  } catch (const InvalidArgument& e) {
+    CHECK(e.parameter() == "n");
+  }
+}
+
+TEST_CASE("richardson: SPH with fixed Wendland widths at 100 neighbours: error ∝ 1/N, removed by the (N, 2N) pair") {
+  // A flow with strain and rotation (mixed κ, U = 3, isotropic start, t ≤ 3): a weakly ordered
+  // state where the fixed widths resolve ψ everywhere. Heun at half the stable step: its O(dt²)
+  // error is far below the O(H²) kernel bias (halving dt moves the error in the 4th digit).
+  const DoiModel model{3.0, Flow((Eigen::Matrix3d() << 0.5, 1, 0, 2, -1, 0, 0, 0, 0.5).finished())};
+  const double t_end = 3.0, neighbours = 100;
+  SpectralOptions so;
+  so.L = 24;
+  so.tol = 1e-10;
+  SpectralSolver oracle_solver(model, so);
+  const auto oracle = sample_second_moments(oracle_solver, t_end);
+  auto sph = [&](std::size_t N) {
+    SphOptions o;
+    o.N = N;
+    o.H = std::sqrt(neighbours / (2.0 * static_cast<double>(N)));
+    o.kernel = KernelKind::wendland;
+    o.width = WidthMode::fixed;
+    o.integrator = IntegratorKind::heun;
+    o.init = "fibonacci";
+    o.dt = 0.5 * SphSolver(model, o).stable_step();
+    SphSolver s(model, o);
+    s.on_warning = {};
+    return sample_second_moments(s, t_end);
+  };
+  const auto coarse = sph(300), fine = sph(600);
+  const double e_coarse = rms_uu_error(coarse, oracle), e_fine = rms_uu_error(fine, oracle);
+  const double e_x = rms_uu_error(richardson_extrapolate(coarse, 300, fine, 600), oracle);
+  MESSAGE("RMS errors: N = 300 " << e_coarse << ", N = 600 " << e_fine << ", extrapolated " << e_x);
+  // 1/N: the ratio is 2 up to the next order, O(H²) relative with H² = 0.17 and 0.083 — 20 %.
+  CHECK(e_coarse / e_fine == doctest::Approx(2.0).epsilon(0.2));
+  // What is left after the cancellation is that next order and the neighbour-count part, both
+  // far below the H² bias: at most a quarter of the fine run's error (measured: a sixth).
+  CHECK(e_x < 0.25 * e_fine);
+}
