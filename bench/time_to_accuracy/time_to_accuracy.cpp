@@ -15,7 +15,7 @@
 //          [--sph-N 300,1000] [--sph-neighbours 30,60] [--sph-dt-fraction 0.5,0.2] [--sph-tol 1e-3,1e-4]
 //          [--sph-integrators euler,heun,rk4,adaptive]
 //          [--sph-init fibonacci,isotropic] [--sph-pilot previous,lagged,bingham] [--sph-width adaptive,fixed]
-//          [--sph-kernel cusp,spline,wendland] [--sph-richardson 2] [--bd-N 1000,10000] [--bd-dt 0.01,0.003]
+//          [--sph-kernel cusp,spline,wendland] [--sph-richardson 2] [--sph-step initial|auto] [--bd-N 1000,10000] [--bd-dt 0.01,0.003]
 //          [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
 // H of an SPH run is chosen from its neighbour count: a particle sees ≈ 2 N H² real + ghost sources.
 // Fixed-step SPH runs take dt = fraction × SphSolver::stable_step() of the start; in the CSV an
@@ -155,6 +155,10 @@ struct Grid {
   // fraction) and the pair's Richardson extrapolation in 1/N is scored as method "sph-rx", its
   // cost the sum of both runs (solvers/accuracy/richardson.hpp).
   double sph_richardson = 0;
+  // "initial": dt = fraction × the stable-step estimate at t = 0, fixed for the run (with adaptive
+  // widths that can be far past the limit once ψ sharpens); "auto": fraction × the estimate at
+  // the current widths before every step (SphOptions::auto_step).
+  std::string sph_step = "initial";
 };
 
 void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
@@ -199,6 +203,12 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
               o.tol = knob;
               o.dt = 1e-3;  // first trial step only
               r.dt = -knob;  // recorded as −tol: the CSV's dt column of an adaptive run
+            } else if (g.sph_step == "auto") {
+              // The step follows the widths: knob × the stable-step estimate before every step.
+              o.auto_step = true;
+              o.step_safety = knob;
+              o.dt = knob * SphSolver(c.model, o).stable_step();  // the first step; recorded as t = 0's
+              r.dt = o.dt;
             } else {
               o.dt = knob * SphSolver(c.model, o).stable_step();  // probe, outside the timed region
               r.dt = o.dt;
@@ -312,6 +322,10 @@ int main(int argc, char** argv) {
       else if (a == "--sph-width") g.sph_width = split(v);
       else if (a == "--sph-kernel") g.sph_kernel = split(v);
       else if (a == "--sph-richardson") g.sph_richardson = std::stod(v);
+      else if (a == "--sph-step") {
+        if (v != "initial" && v != "auto") throw std::invalid_argument("--sph-step must be initial or auto");
+        g.sph_step = v;
+      }
       else if (a == "--U") custom.model.U = std::stod(v);
       else if (a == "--t-end") custom.t_end = std::stod(v);
       else if (a == "--kappa") {

@@ -32,8 +32,9 @@ void bind_sph_options(py::module_& m) {
                            "Options of the SPH solver (kinsph.SPH takes the same keywords). Defaults: the paper's\n"
                            "Fig. 5 case, as `kinsph run`.");
   c.def(py::init([](long long N, double H, const std::string& width, const std::string& kernel,
-                    const std::string& search, const std::string& integrator, double dt, double tol, long long seed,
-                    const std::string& init, const std::string& mean_field, const std::string& pilot) {
+                    const std::string& search, const std::string& integrator, const py::object& dt, double step_safety,
+                    double tol, long long seed, const std::string& init, const std::string& mean_field,
+                    const std::string& pilot) {
           // `accuracy` (a target error that chooses N, H and dt) is added here, as one more
           // keyword, when the library offers it.
           SphOptions o;
@@ -43,7 +44,14 @@ void bind_sph_options(py::module_& m) {
           o.kernel = parse_kernel_kind(kernel);
           o.search = parse_search_kind(search);
           o.integrator = parse_integrator_kind(integrator);
-          o.dt = dt;
+          // dt = "auto": step_safety × the stable-step estimate before every step (`kinsph run --dt auto`).
+          if (py::isinstance<py::str>(dt)) {
+            if (dt.cast<std::string>() != "auto") throw_invalid("dt", dt.cast<std::string>(), "a number > 0 or \"auto\"");
+            o.auto_step = true;
+          } else {
+            o.dt = dt.cast<double>();
+          }
+          o.step_safety = step_safety;
           o.tol = tol;
           o.seed = to_seed(seed);
           o.init = init;
@@ -54,17 +62,20 @@ void bind_sph_options(py::module_& m) {
         }),
         py::kw_only(), py::arg("N") = 289, py::arg("H") = 0.6, py::arg("width") = "adaptive",
         py::arg("kernel") = "cusp", py::arg("search") = "cells", py::arg("integrator") = "euler",
-        py::arg("dt") = 0.03, py::arg("tol") = 1e-6, py::arg("seed") = 1, py::arg("init") = "isotropic",
+        py::arg("dt") = py::float_(0.03), py::arg("step_safety") = SphOptions{}.step_safety, py::arg("tol") = 1e-6, py::arg("seed") = 1, py::arg("init") = "isotropic",
         py::arg("mean_field") = "kernel", py::arg("pilot") = "previous",
         "N particles; H the mean (adaptive) or fixed kernel width in (0, pi/4]; width adaptive|fixed;\n"
         "kernel cusp|spline|wendland; search cells|projection|brute; integrator euler|heun|rk4|adaptive;\n"
-        "dt the step (the first trial step of adaptive); tol the local error of adaptive; seed of the\n"
+        "dt the step (the first trial step of adaptive), or \"auto\": step_safety (in (0, 1]) times the\n"
+        "stable-step estimate before every step, following the widths; tol the local error of adaptive; seed of the\n"
         "initial particles; init isotropic|fibonacci|nematic-x|nematic-y|nematic-z; mean_field\n"
         "kernel|particles (where the Maier-Saupe S comes from); pilot previous|fixed|lagged (the adaptive\n"
         "widths' pilot density). Raises InvalidArgument naming the first bad one.");
   c.def_readonly("N", &SphOptions::N)
       .def_readonly("H", &SphOptions::H)
       .def_readonly("dt", &SphOptions::dt)
+      .def_readonly("auto_step", &SphOptions::auto_step)
+      .def_readonly("step_safety", &SphOptions::step_safety)
       .def_readonly("tol", &SphOptions::tol)
       .def_readonly("seed", &SphOptions::seed)
       .def_readonly("init", &SphOptions::init);

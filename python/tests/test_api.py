@@ -169,3 +169,18 @@ def test_planar_elongation_stretches_along_z_and_compresses_along_y():
     uu = s.second_moment()
     assert uu[2, 2] > uu[0, 0] > uu[1, 1]
     np.testing.assert_allclose(uu - np.diag(np.diag(uu)), 0.0, rtol=0, atol=1e-14)
+
+
+def test_dt_auto_follows_the_stable_step_as_the_widths_shrink():
+    # Elongation sharpens psi, so the adaptive widths and with them the stable step shrink: every
+    # step of dt="auto" stays at step_safety x the estimate at the widths of its start, so the
+    # step count over [0, 0.5] exceeds that of the first step alone.
+    kw = dict(U=7.5, flow=kinsph.Flow.elongation(2.0), N=200, H=0.5, integrator="heun", init="fibonacci", quiet=True)
+    s = kinsph.SPH(dt="auto", step_safety=0.5, **kw)
+    assert s.options.auto_step and s.options.step_safety == 0.5
+    first = 0.5 * s.stable_step
+    s.advance_to(0.5)
+    assert s.stable_step < 0.5 * (first / 0.5)  # the limit fell by more than 2 over the run
+    assert s.steps > 0.5 / first * 1.5
+    with pytest.raises(kinsph.InvalidArgument, match="dt"):
+        kinsph.SPH(dt="fast", **kw)
