@@ -7,7 +7,7 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="${KINSPH_BUILD_DIR:-$here/build}"
 packages=(build-essential cmake libeigen3-dev libtbb-dev libbenchmark-dev doctest-dev
-          libtomlplusplus-dev nlohmann-json3-dev gnuplot-nox
+          libtomlplusplus-dev nlohmann-json3-dev libcli11-dev gnuplot-nox
           python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib  # the Python module (python/)
           clang libclang-rt-14-dev libomp-14-dev  # fuzzing and sanitizer builds (.ci/run, docs/robustness.md)
           libopenmpi-dev openmpi-bin)             # the optional MPI layer (-DKINSPH_MPI=ON, core/mpi)

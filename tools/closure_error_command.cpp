@@ -44,9 +44,7 @@ class ErrorRecorder final : public Observer {
 
 }  // namespace
 
-int closure_error_command(int argc, char** argv) {
-  Options o(solver_option_names(), {"quiet"});
-  o.parse(argc, argv, 2);
+int closure_error_command(Options& o) {
   check_output_paths(given_outputs(o, {"out", "summary"}));  // before the trajectory is computed, not after
   const std::string method = o.choice("method", "spectral", {"spectral", "sph", "bd"});
   std::vector<std::string> allowed = closure_names();
@@ -55,9 +53,9 @@ int closure_error_command(int argc, char** argv) {
   o.set("method", method);
   o.set("closure", which);
   apply_defaults(o, method);
-  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1, 1, 1024)));
-  const double t_end = o.real("t-end", 10, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
-  const double every = o.real("every", 0.1, 0.0, 1e9, true, false, "a finite number in (0, 1e9]");
+  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1)));
+  const double t_end = o.real("t-end", 10);
+  const double every = o.real("every", 0.1);
   const DoiModel model = make_model(o);
 
   std::vector<Scored> scored;

@@ -54,28 +54,23 @@ ErrorStats stats(const std::vector<double>& t, const std::vector<double>& e, dou
 
 }  // namespace
 
-int compare_command(int argc, char** argv) {
-  auto names = solver_option_names();
-  names.insert({"oracle-L", "oracle-tol", "from", "period-from"});
-  names.erase("L");
-  Options o(names, {"quiet"});
-  o.parse(argc, argv, 2);
+int compare_command(Options& o) {
   check_output_paths(given_outputs(o, {"out", "summary"}));
   const std::string method = o.choice("method", "sph", {"sph", "bd", "closure"});
   refuse_inapplicable(o, method);
   apply_defaults(o, method);
-  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1, 1, 1024)));
-  const double t_end = o.real("t-end", 10, 0.0, 1e9, false, false, allowed_text("t-end"));
-  const double every = o.real("every", 0.1, 0.0, 1e9, true, false, allowed_text("every"));
-  const double from = o.real("from", 0.0, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
-  const double period_from = o.real("period-from", kPeriodFrom, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
+  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1)));
+  const double t_end = o.real("t-end", 10);
+  const double every = o.real("every", 0.1);
+  const double from = o.real("from");
+  const double period_from = o.real("period-from");
   const DoiModel model = make_model(o);
 
   // The oracle: same model and start; isotropic means exactly 1/(4π), nematic-* the exact
   // equilibrium (the particle methods sample the same distributions).
   Options oracle_options = o;
-  oracle_options.set("L", o.text("oracle-L", "32"));
-  oracle_options.set("tol", o.text("oracle-tol", "1e-10"));
+  oracle_options.set("L", o.text("oracle-L"));
+  oracle_options.set("tol", o.text("oracle-tol"));
   if (o.text("init", "isotropic") == "fibonacci") oracle_options.set("init", "isotropic");
   std::unique_ptr<Solver> solver, oracle;
   try {
@@ -135,7 +130,7 @@ int compare_command(int argc, char** argv) {
   if (o.given("summary")) {
     RunSummary s;
     s.method = method + " vs spectral";
-    s.N = static_cast<std::size_t>(o.integer("N", 0, 0, std::int64_t{1} << 31));
+    s.N = static_cast<std::size_t>(o.integer("N", 0));
     s.wall_seconds = wall_seconds;
     s.steps = solver->steps();
     s.t_final = solver->time();
@@ -155,7 +150,7 @@ int compare_command(int argc, char** argv) {
     write_summary_json(o.text("summary", ""), s);
   }
   if (!o.flag("quiet")) {
-    std::printf("%s vs spectral oracle (L = %s), t in [%g, %g]:\n", method.c_str(), o.text("oracle-L", "32").c_str(),
+    std::printf("%s vs spectral oracle (L = %s), t in [%g, %g]:\n", method.c_str(), o.text("oracle-L").c_str(),
                 from, t_end);
     std::printf("  S error        max %.3e  rms %.3e  final %.3e  (final S %.6f vs %.6f)\n", eS.max, eS.rms, eS.final,
                 scalar_order_parameter(a.uu.back()), S_oracle_final);

@@ -42,23 +42,18 @@ double sph_quantity(Options o, const DoiModel& model, double N, double H, double
 
 }  // namespace
 
-int converge_command(int argc, char** argv) {
-  auto names = solver_option_names();
-  for (const char* n : {"out", "summary", "every", "L", "perturb", "method"}) names.erase(n);
-  names.insert({"quantity", "target", "max-N", "oracle-L", "out"});
-  Options o(names, {"quiet"});
-  o.parse(argc, argv, 2);
+int converge_command(Options& o) {
   apply_defaults(o, "sph");
-  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1, 1, 1024)));
-  const Quantity q = parse_quantity(o.text("quantity", "S"));
-  const double target = o.real("target", 0.005, 0.0, 1.0, true, false, "a number in (0, 1]");
-  const double max_N = static_cast<double>(o.integer("max-N", 20000, 2, std::int64_t{1} << 31));
-  const double t_end = o.real("t-end", 10, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
-  const int oracle_L = static_cast<int>(o.integer("oracle-L", 32, 2, 64));
+  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1)));
+  const Quantity q = parse_quantity(o.text("quantity"));
+  const double target = o.real("target");
+  const double max_N = static_cast<double>(o.integer("max-N"));
+  const double t_end = o.real("t-end", 10);
+  const int oracle_L = static_cast<int>(o.integer("oracle-L"));
   if (oracle_L % 2) throw UsageError{"option --oracle-L: value " + std::to_string(oracle_L) + " is odd (allowed: an even integer in [2, 64])"};
   const DoiModel model = make_model(o);
-  double N1 = static_cast<double>(o.integer("N", 289, 1, std::int64_t{1} << 31));
-  double H1 = o.real("H", 0.6, 0.0, 0.785398163397448, true, false, "a number in (0, pi/4 = 0.785398...]");
+  double N1 = static_cast<double>(o.integer("N", 289));
+  double H1 = o.real("H", 0.6);
 
   // The oracle from the exactly isotropic start (the SPH start is a random sample of it) or the
   // same nematic equilibrium.

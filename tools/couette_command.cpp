@@ -80,12 +80,7 @@ void write_gnuplot_png(const std::string& png, const std::vector<double>& y_face
 
 }  // namespace
 
-int couette_command(int argc, char** argv) {
-  auto names = solver_option_names();
-  for (const char* n : {"flow", "kappa", "Pe"}) names.erase(n);
-  names.insert({"nodes", "Re", "beta", "V", "macro-dt", "start", "seeds", "png"});
-  Options o(names, {"quiet"});
-  o.parse(argc, argv, 2);
+int couette_command(Options& o) {
   const std::string method = o.choice("method", "sph", {"sph", "spectral", "bd", "closure"});
   // The gap's defaults: the paper's shear case (U = 4) at nominal Pe 4, elastic enough to show.
   for (const auto& [k, v] : std::vector<std::pair<const char*, const char*>>{
@@ -93,24 +88,24 @@ int couette_command(int argc, char** argv) {
            {"integrator", "euler"}, {"N", method == "bd" ? "20000" : "300"}, {"H", "0.5"}, {"L", "16"}})
     o.set_default(k, v);
   apply_defaults(o, method);
-  const std::string prefix = o.text("out", "couette");
+  const std::string prefix = o.text("out");
   check_output_paths(
       given_outputs(o, {"summary", "png"}, {{"out", prefix + "_velocity.csv"}, {"out", prefix + "_stress.csv"}}));
   const bool quiet = o.flag("quiet");
-  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1, 1, 1024)));
+  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1)));
 
   CouetteOptions c;
-  const auto nodes = static_cast<std::size_t>(o.integer("nodes", 16, 1, 100000));
-  c.Re = o.real("Re", 1.0, 0.0, 1e9, true, false, "a finite number in (0, 1e9]");
-  c.beta = o.real("beta", 0.2, 0.0, 1.0, true, false, "a number in (0, 1]");
-  c.wall_velocity = o.real("V", 4.0, -1e4, 1e4, false, false, "a finite number in [-1e4, 1e4]");
-  c.dt = o.real("macro-dt", 0.05, 0.0, 1e6, true, false, "a finite number in (0, 1e6]");
-  c.start = o.choice("start", "rest", {"rest", "linear"}) == "rest" ? CouetteStart::rest : CouetteStart::linear;
-  const bool distinct = o.choice("seeds", "distinct", {"distinct", "shared"}) == "distinct";
-  const double t_end = o.real("t-end", 4, 0.0, 1e9, false, false, "a finite number in [0, 1e9]");
-  const double every = o.real("every", 0.25, 0.0, 1e9, true, false, "a finite number in (0, 1e9]");
-  const double U = o.real("U", 4, 0.0, 1e6, false, false, "a finite number in [0, 1e6]");
-  const auto seed = o.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max());
+  const auto nodes = static_cast<std::size_t>(o.integer("nodes"));
+  c.Re = o.real("Re");
+  c.beta = o.real("beta");
+  c.wall_velocity = o.real("V");
+  c.dt = o.real("macro-dt");
+  c.start = o.text("start") == "rest" ? CouetteStart::rest : CouetteStart::linear;
+  const bool distinct = o.text("seeds") == "distinct";
+  const double t_end = o.real("t-end", 4);
+  const double every = o.real("every", 0.25);
+  const double U = o.real("U", 4);
+  const auto seed = o.integer("seed", 1);
 
   std::unique_ptr<ProgressBar> bar;  // drawn once the run starts
   // One warning for the whole gap, not one per node, above the progress line.
@@ -193,7 +188,7 @@ int couette_command(int argc, char** argv) {
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.t_final = gap->time();
   summary.steps = micro->ensemble().total_steps();
-  if (method != "spectral" && method != "closure") summary.N = static_cast<std::size_t>(o.integer("N", 0, 0, std::int64_t{1} << 31));
+  if (method != "spectral" && method != "closure") summary.N = static_cast<std::size_t>(o.integer("N", 0));
   const auto tau = gap->total_shear_stress();
   summary.extra = {{"nodes", static_cast<double>(nodes)},
                    {"macro_steps", static_cast<double>(gap->steps())},

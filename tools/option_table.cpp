@@ -1,12 +1,18 @@
 #include "tools/option_table.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <iterator>
+#include <limits>
+#include <map>
+#include <numbers>
 #include <stdexcept>
 
 #include "kinsph/core/initial_states.hpp"
 #include "kinsph/solvers/sph/sph_options.hpp"
+#include "tools/reproduce/reproduce_regime.hpp"
 #include "tools/solver_factory.hpp"
+#include "tools/value_checks.hpp"
 
 namespace kinsph::cli {
 
@@ -20,51 +26,130 @@ std::string join(const std::vector<std::string>& items, const char* separator) {
   return out;
 }
 
+template <class Table>
+std::vector<std::string> names_of(const Table& table) {
+  std::vector<std::string> names;
+  for (const auto& [value, name] : table.entries) names.emplace_back(name);
+  return names;
+}
+
+/// The shortest text that reads back as v.
+std::string text_of(double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, result.ptr);
+}
+
+constexpr std::int64_t kTwoTo31 = std::int64_t{1} << 31;
+constexpr std::int64_t kMaxSeed = std::numeric_limits<std::int64_t>::max();
+
 std::vector<OptionSpec> make_table() {
   const auto not_aligned = [](InitialState s) { return !is_aligned(s); };
+  const unsigned all_but_converge = kMethodCommands & ~kConvergeCommand;
+  const unsigned all_but_couette = kMethodCommands & ~kCouetteCommand;
+  const std::vector<std::string> methods = {"sph", "spectral", "bd", "closure"};
+  const std::vector<std::string> flows = {"elongation", "shear", "rest", "custom"};
+  std::vector<std::string> closures_or_all = closure_names();
+  closures_or_all.push_back("all");
   return {
-      {"config", kAllMethods, "", "a readable TOML file of name = value lines", "options from a file; the command line overrides it"},
-      {"method", kAllMethods, "", choices("sph|spectral|bd|closure"), "the solution method"},
-      {"flow", kAllMethods, "", choices("elongation|shear|rest|custom"), "the velocity gradient kappa (shear: v_y = Pe x)"},
-      {"kappa", kAllMethods, "D_r", "9 comma-separated finite numbers with zero trace, row-major", "kappa_ij = dv_i/dx_j of --flow custom"},
-      {"U", kAllMethods, "", "a finite number in [0, 1e6]", "nematic strength of the Maier-Saupe potential"},
-      {"Pe", kAllMethods, "D_r", "a finite number in [-1e6, 1e6]", "rate of the elongation or shear"},
-      {"N", kSph | kBd, "", "an integer in [1, 2^31]", "particles (sph) or rods (bd)"},
-      {"H", kSph, "rad", "a number in (0, pi/4 = 0.785398...]", "kernel width (the mean width with --width adaptive)"},
-      {"width", kSph, "", choices(width_names.allowed()), "kernel widths: adaptive (paper 5.4) or all H"},
-      {"kernel", kSph, "", choices(kernel_names.allowed()), "smoothing kernel"},
-      {"search", kSph, "", choices(search_names.allowed()), "neighbour search"},
-      {"integrator", kSph, "", choices(integrator_names.allowed()), "time integrator (adaptive: Bogacki-Shampine 3(2))"},
-      {"tol", kSph | kSpectral, "", "a number in (0, 1]", "local error tolerance (sph: --integrator adaptive only)"},
-      {"dt", kSph | kBd | kClosure, "1/D_r", "auto, or a finite number in (0, 1e6]", "time step; auto (sph): 0.8 x the stable step, every step"},
-      {"t-end", kAllMethods, "1/D_r", "a finite number in [0, 1e9]", "end time"},
-      {"every", kAllMethods, "1/D_r", "a finite number in (0, 1e9]", "output interval (output times are hit exactly)"},
-      {"seed", kSph | kBd, "", "an integer in [0, 2^63 - 1]", "random seed of the initial state (bd: and of the noise)"},
+      // The methods' options: the commands that run a method read them through make_model and make_solver.
+      {"config", kAllMethods, "", "a readable TOML file of name = value lines", "options from a file; the command line overrides it", any_value()},
+      {"method", kAllMethods, "", choices("sph|spectral|bd|closure"), "the solution method", one_of(methods), all_but_converge},
+      {"flow", kAllMethods, "", choices("elongation|shear|rest|custom"), "the velocity gradient kappa (shear: v_y = Pe x)", one_of(flows), all_but_couette},
+      {"kappa", kAllMethods, "D_r", "9 comma-separated finite numbers with zero trace, row-major", "kappa_ij = dv_i/dx_j of --flow custom", numbers(9), all_but_couette},
+      {"U", kAllMethods, "", "a finite number in [0, 1e6]", "nematic strength of the Maier-Saupe potential", real_in(0, 1e6, Ends::closed)},
+      {"Pe", kAllMethods, "D_r", "a finite number in [-1e6, 1e6]", "rate of the elongation or shear", real_in(-1e6, 1e6, Ends::closed), all_but_couette},
+      {"N", kSph | kBd, "", "an integer in [1, 2^31]", "particles (sph) or rods (bd)", integer_in(1, kTwoTo31)},
+      {"H", kSph, "rad", "a number in (0, pi/4 = 0.785398...]", "kernel width (the mean width with --width adaptive)", real_in(0, std::numbers::pi / 4, Ends::open_low)},
+      {"width", kSph, "", choices(width_names.allowed()), "kernel widths: adaptive (paper 5.4) or all H", one_of(names_of(width_names))},
+      {"kernel", kSph, "", choices(kernel_names.allowed()), "smoothing kernel", one_of(names_of(kernel_names))},
+      {"search", kSph, "", choices(search_names.allowed()), "neighbour search", one_of(names_of(search_names))},
+      {"integrator", kSph, "", choices(integrator_names.allowed()), "time integrator (adaptive: Bogacki-Shampine 3(2))", one_of(names_of(integrator_names))},
+      {"tol", kSph | kSpectral, "", "a number in (0, 1]", "local error tolerance (sph: --integrator adaptive only)", real_in(0, 1, Ends::open_low)},
+      {"dt", kSph | kBd | kClosure, "1/D_r", "auto, or a finite number in (0, 1e6]", "time step; auto (sph): 0.8 x the stable step, every step", word_or("auto", real_in(0, 1e6, Ends::open_low))},
+      {"t-end", kAllMethods, "1/D_r", "a finite number in [0, 1e9]", "end time", real_in(0, 1e9, Ends::closed)},
+      {"every", kAllMethods, "1/D_r", "a finite number in (0, 1e9]", "output interval (output times are hit exactly)", real_in(0, 1e9, Ends::open_low), all_but_converge},
+      {"seed", kSph | kBd, "", "an integer in [0, 2^63 - 1]", "random seed of the initial state (bd: and of the noise)", integer_in(0, kMaxSeed)},
       {"init", kAllMethods, "", choices(initial_state_names.allowed()),
-       "initial state (" + initial_state_names.allowed_if(not_aligned) + " for sph; aligned-* for bd only)"},
-      {"threads", kAllMethods, "", "an integer in [1, 1024]", "OpenMP threads (results do not depend on it)"},
-      {"out", kAllMethods, "", "a writable file path", "CSV: t, S, <uu>, director, stress (README)"},
-      {"summary", kAllMethods, "", "a writable file path", "JSON summary of the run"},
-      {"L", kSpectral, "", "an even integer in [2, 64]", "spherical-harmonic degree"},
-      {"perturb", kSpectral | kClosure, "", "a number in [-0.1, 0.1]", "degree-2 perturbation of the initial density"},
-      {"mean-field", kSph, "", choices(mean_field_names.allowed()), "moments of the Maier-Saupe field: kernel (Eq. 10) or particles"},
-      {"pilot", kSph, "", choices(pilot_names.allowed()), "pilot density of adaptive widths (--width adaptive only)"},
-      {"closure", kClosure, "", choices(join(closure_names(), "|")), "closure of <uuuu> in the second-moment equation"},
+       "initial state (" + initial_state_names.allowed_if(not_aligned) + " for sph; aligned-* for bd only)", one_of(names_of(initial_state_names))},
+      {"threads", kAllMethods, "", "an integer in [1, 1024]", "OpenMP threads (results do not depend on it)", integer_in(1, 1024), kMethodCommands | kReproduceCommand},
+      {"out", kAllMethods, "", "a writable file path", "CSV: t, S, <uu>, director, stress (README)", any_value(), kRunCommand | kCompareCommand | kClosureErrorCommand},
+      {"summary", kAllMethods, "", "a writable file path", "JSON summary of the run", any_value(), all_but_converge},
+      {"L", kSpectral, "", "an even integer in [2, 64]", "spherical-harmonic degree", even_integer_in(2, 64), kRunCommand | kCouetteCommand | kClosureErrorCommand},
+      {"perturb", kSpectral | kClosure, "", "a number in [-0.1, 0.1]", "degree-2 perturbation of the initial density", real_in(-0.1, 0.1, Ends::closed), all_but_converge},
+      {"mean-field", kSph, "", choices(mean_field_names.allowed()), "moments of the Maier-Saupe field: kernel (Eq. 10) or particles", one_of(names_of(mean_field_names))},
+      {"pilot", kSph, "", choices(pilot_names.allowed()), "pilot density of adaptive widths (--width adaptive only)", one_of(names_of(pilot_names))},
+      {"closure", kClosure, "", choices(join(closure_names(), "|")), "closure of <uuuu> in the second-moment equation", one_of(closure_names()), kMethodCommands & ~kClosureErrorCommand},
       {"accuracy", kSpectral | kBd, "", "a number in (0, 0.5] (bd: >= 1e-4; isotropic start)",
-       "target RMS |d<uu>|_F over the run: picks N and dt (bd) or L and tol (spectral); explicit options override it"},
+       "target RMS |d<uu>|_F over the run: picks N and dt (bd) or L and tol (spectral); explicit options override it", real_in(0, 0.5, Ends::open_low)},
+
+      // The commands' own options.
+      {"quiet", kAllMethods, "", "a flag (in a config file: true or false)", "print nothing but errors", boolean(), kMethodCommands, "", true},
+      {"force", kAllMethods, "", "a flag (in a config file: true or false)", "with --restart: overwrite an --out CSV that is not this run's", boolean(), kRunCommand, "", true},
+      {"vtk", kAllMethods, "", "a folder path", "SPH particles with psi, h: DIR/particles_NNNN.vtk, one per output time", any_value(), kRunCommand},
+      {"checkpoint", kAllMethods, "", "a writable file path", "the full state, every --checkpoint-every, at the end and the last good state on failure (sph)", any_value(), kRunCommand},
+      {"checkpoint-every", kAllMethods, "1/D_r", "a finite number in (0, 1e9]", "checkpoint interval", real_in(0, 1e9, Ends::open_low), kRunCommand, "1"},
+      {"restart", kAllMethods, "", "a checkpoint written by kinsph run", "continue that run bitwise, with its parameters (only --t-end and the outputs may change)", any_value(), kRunCommand},
+      {"oracle-L", kAllMethods, "", "an even integer in [2, 64]", "spherical-harmonic degree of the spectral oracle", even_integer_in(2, 64), kCompareCommand | kConvergeCommand, "32"},
+      {"oracle-tol", kAllMethods, "", "a number in (0, 1]", "local error tolerance of the spectral oracle", real_in(0, 1, Ends::open_low), kCompareCommand, "1e-10"},
+      {"from", kAllMethods, "1/D_r", "a finite number in [0, 1e9]", "errors are measured from this time on", real_in(0, 1e9, Ends::closed), kCompareCommand, "0"},
+      {"period-from", kAllMethods, "1/D_r", "a finite number in [0, 1e9]", "wagging maxima are counted from this time on", real_in(0, 1e9, Ends::closed), kCompareCommand, text_of(kPeriodFrom)},
+      {"quantity", kAllMethods, "", choices("S|uu_xx|uu_xy|uu_xz|uu_yy|uu_yz|uu_zz"), "the quantity whose error is estimated", one_of({"S", "uu_xx", "uu_xy", "uu_xz", "uu_yy", "uu_yz", "uu_zz"}), kConvergeCommand, "S"},
+      {"target", kAllMethods, "", "a number in (0, 1]", "the estimated error to reach", real_in(0, 1, Ends::open_low), kConvergeCommand, "0.005"},
+      {"max-N", kAllMethods, "", "an integer in [2, 2^31]", "the largest N tried", integer_in(2, kTwoTo31), kConvergeCommand, "20000"},
+      {"out", kAllMethods, "", "a writable file path", "CSV: one row per pair of levels", any_value(), kConvergeCommand},
+      {"nodes", kAllMethods, "", "an integer in [1, 100000]", "material points across the gap", integer_in(1, 100000), kCouetteCommand, "16"},
+      {"Re", kAllMethods, "", "a finite number in (0, 1e9]", "Reynolds number", real_in(0, 1e9, Ends::open_low), kCouetteCommand, "1"},
+      {"beta", kAllMethods, "", "a number in (0, 1]", "polymer share of the viscosity", real_in(0, 1, Ends::open_low), kCouetteCommand, "0.2"},
+      {"V", kAllMethods, "", "a finite number in [-1e4, 1e4]", "velocity of the moving wall", real_in(-1e4, 1e4, Ends::closed), kCouetteCommand, "4"},
+      {"macro-dt", kAllMethods, "1/D_r", "a finite number in (0, 1e6]", "time step of the velocity", real_in(0, 1e6, Ends::open_low), kCouetteCommand, "0.05"},
+      {"start", kAllMethods, "", choices("rest|linear"), "the velocity at t = 0", one_of({"rest", "linear"}), kCouetteCommand, "rest"},
+      {"seeds", kAllMethods, "", choices("distinct|shared"), "random seeds of the nodes", one_of({"distinct", "shared"}), kCouetteCommand, "distinct"},
+      {"png", kAllMethods, "", "a writable file path", "the velocity and stress profiles (gnuplot)", any_value(), kCouetteCommand},
+      {"out", kAllMethods, "", "a path prefix", "PREFIX_velocity.csv and PREFIX_stress.csv", any_value(), kCouetteCommand, "couette"},
+      {"closure", kAllMethods, "", choices(join(closures_or_all, "|")), "the closure scored (all: each)", one_of(closures_or_all), kClosureErrorCommand, "all"},
+      {"U", kAllMethods, "", "a finite number in [0, 1e4]", "nematic strength of the Maier-Saupe potential", real_in(0, 1e4, Ends::closed), kExactCommand, "7.5"},
+      {"Pe", kAllMethods, "D_r", "a finite number in [-1e4, 1e4]", "rate of the elongation", real_in(-1e4, 1e4, Ends::closed), kExactCommand, "2"},
+      {"profile", kAllMethods, "", "a writable file path", "CSV of the steady density: theta, psi", any_value(), kExactCommand},
+      {"points", kAllMethods, "", "an integer in [2, 1000000]", "rows of the profile", integer_in(2, 1000000), kExactCommand, "361"},
+      {"out-dir", kAllMethods, "", "a writable directory path", "where the CSV, PNG and reproduce_summary.txt go", any_value(), kReproduceCommand, "."},
   };
 }
 
 }  // namespace
 
-const std::vector<OptionSpec>& solver_option_table() {
+const std::vector<CommandSpec>& command_table() {
+  static const std::vector<CommandSpec> table = {
+      {"run", kRunCommand, "[OPTIONS]   (with none: the paper's Fig. 5 case, S beside the exact value)",
+       "Time in units of 1/D_r; S = sqrt(3/2 Q:Q) >= 0 with Q = <uu> - I/3."},
+      {"exact", kExactCommand, "[OPTIONS]   (the exact steady S of elongation, and its density)", ""},
+      {"compare", kCompareCommand, "[OPTIONS]   (a run, --method sph|bd|closure, beside the spectral oracle)", ""},
+      {"reproduce", kReproduceCommand, "fig4|fig5|...|fig12|all [OPTIONS]   (the paper's figures: CSV + PNG)", ""},
+      {"converge", kConvergeCommand, "[OPTIONS]   (SPH levels N2 = 2^(9/4) N1, H ~ N^(-1/9), error ~ 3.4 (q1 - q2))", ""},
+      {"couette", kCouetteCommand, "[OPTIONS]   (start-up of plane Couette flow, a material point at every node)", "docs/couette.md"},
+      {"closure-error", kClosureErrorCommand, "[OPTIONS]   (closures of <uuuu> scored along a trajectory)", ""},
+  };
+  return table;
+}
+
+const std::vector<OptionSpec>& option_table() {
   static const std::vector<OptionSpec> table = make_table();
   return table;
 }
 
+std::vector<const OptionSpec*> options_of(const std::string& command) {
+  unsigned bit = 0;
+  for (const auto& c : command_table())
+    if (command == c.name) bit = c.bit;
+  std::vector<const OptionSpec*> out;
+  for (const auto& spec : option_table())
+    if (spec.commands & bit) out.push_back(&spec);
+  return out;
+}
+
 const OptionSpec& solver_option(const std::string& name) {
-  for (const auto& spec : solver_option_table())
-    if (spec.name == name) return spec;
+  for (const auto& spec : option_table())
+    if (spec.name == name) return spec;  // the methods' entries come first
   throw std::out_of_range("no option --" + name + " in the option table");
 }
 
@@ -74,31 +159,32 @@ unsigned method_bit(const std::string& method) {
   return kBd;  // an unknown name: the command's choice("method") refuses it with the allowed list
 }
 
-std::string solver_options_help() {
-  // Each method's defaults, as the commands fill them in.
-  std::vector<std::pair<std::string, Options>> defaults;
-  for (const auto& [m, bit] : kMethods) {
-    Options o(solver_option_names(), {});
-    apply_defaults(o, m);
-    defaults.emplace_back(m, o);
-  }
-  std::string out;
-  for (const auto& spec : solver_option_table()) {
-    out += "  --" + spec.name + (spec.unit.empty() ? "" : " [" + spec.unit + "]") + ": " + spec.meaning + "\n      allowed: " +
-           spec.allowed;
-    std::string given;
-    std::vector<std::string> values;
-    for (std::size_t k = 0; k < defaults.size(); ++k) {
-      if (!(spec.methods & kMethods[k].bit) || !defaults[k].second.has(spec.name)) continue;
-      values.push_back(defaults[k].second.text(spec.name, ""));
-      given += (given.empty() ? "" : ", ") + defaults[k].first + " " + values.back();
+std::string option_help(const OptionSpec& spec) {
+  // Each method's defaults, as the commands fill them in (computed once, for the help only).
+  static const auto defaults = [] {
+    std::vector<std::pair<std::string, Options>> d;
+    for (const auto& [m, bit] : kMethods) {
+      Options o(options_of("run"));
+      apply_defaults(o, m);
+      d.emplace_back(m, o);
     }
-    // One value when every method it applies to has the same default.
-    const bool same = values.size() == std::size(kMethods) && std::all_of(values.begin(), values.end(),
-                                                                          [&](const std::string& v) { return v == values[0]; });
-    if (!given.empty()) out += "; default: " + (same ? values[0] : given);
-    out += "\n";
+    return d;
+  }();
+  std::string out = "--" + spec.name + (spec.unit.empty() ? "" : " [" + spec.unit + "]") + ": " + spec.meaning +
+                    "\n      allowed: " + spec.allowed;
+  if (!spec.fallback.empty()) return out + "; default: " + spec.fallback;
+  if (!(spec.commands & kMethodCommands)) return out;
+  std::string given;
+  std::vector<std::string> values;
+  for (std::size_t k = 0; k < defaults.size(); ++k) {
+    if (!(spec.methods & kMethods[k].bit) || !defaults[k].second.has(spec.name)) continue;
+    values.push_back(defaults[k].second.text(spec.name, ""));
+    given += (given.empty() ? "" : ", ") + defaults[k].first + " " + values.back();
   }
+  // One value when every method it applies to has the same default.
+  const bool same = values.size() == std::size(kMethods) &&
+                    std::all_of(values.begin(), values.end(), [&](const std::string& v) { return v == values[0]; });
+  if (!given.empty()) out += "; default: " + (same ? values[0] : given);
   return out;
 }
 

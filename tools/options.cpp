@@ -1,10 +1,11 @@
 #include "tools/options.hpp"
 
-#include <charconv>
 #include <algorithm>
-#include <cmath>
+#include <charconv>
 #include <sstream>
 #include <toml++/toml.h>
+
+#include "tools/value_checks.hpp"
 
 namespace kinsph::cli {
 
@@ -19,20 +20,7 @@ std::string shortest(double v) {
 }
 }  // namespace
 
-std::optional<double> parse_real(const std::string& text) {
-  double v = 0;
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;
-  auto [ptr, ec] = std::from_chars(begin, end, v);
-  if (ec != std::errc() || ptr != end || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-Options::Options(std::set<std::string> known, std::set<std::string> flags)
-    : known_(std::move(known)), flags_(std::move(flags)) {
-  known_.insert(flags_.begin(), flags_.end());
-}
+Options::Options(std::vector<const OptionSpec*> specs) : specs_(std::move(specs)) {}
 
 std::string nearest_name(const std::string& name, const std::set<std::string>& known) {
   // Levenshtein distance, one row at a time.
@@ -60,15 +48,29 @@ std::string nearest_name(const std::string& name, const std::set<std::string>& k
   return best;
 }
 
-void Options::set_checked(const std::string& name, const std::string& value, const std::string& source) {
-  if (!known_.count(name)) {
-    const std::string near = nearest_name(name, known_);
-    std::string list;
-    for (const auto& k : known_) list += (list.empty() ? "--" : ", --") + k;
-    throw UsageError{"unknown option --" + name + " (" + source + ")" + (near.empty() ? "" : "; did you mean --" + near + "?") +
-                     " allowed: " + list};
-  }
-  values_[name] = value;
+const OptionSpec* Options::spec(const std::string& name) const {
+  for (const OptionSpec* s : specs_)
+    if (s->name == name) return s;
+  // A value a command sets for a solver it builds (compare's oracle: --L) is checked by the methods' entry.
+  for (const auto& s : option_table())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+void Options::refuse_unknown(const std::string& name, const std::string& source) const {
+  std::set<std::string> known;
+  for (const OptionSpec* s : specs_) known.insert(s->name);
+  const std::string near = nearest_name(name, known);
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "--" : ", --") + k;
+  throw UsageError{"unknown option --" + name + " (" + source + ")" + (near.empty() ? "" : "; did you mean --" + near + "?") +
+                   " allowed: " + list};
+}
+
+void Options::check(const std::string& name, const std::string& value) const {
+  const OptionSpec* s = spec(name);
+  if (!s) return;
+  if (const std::string problem = s->check(value); !problem.empty()) fail(name, problem + " (allowed: " + s->allowed + ")");
 }
 
 void Options::fail(const std::string& name, const std::string& what) const {
@@ -76,44 +78,16 @@ void Options::fail(const std::string& name, const std::string& what) const {
   throw UsageError{"option --" + name + (it == origin_.end() ? "" : " (" + it->second + ")") + ": " + what};
 }
 
-void Options::parse(int argc, char** argv, int first) {
-  std::vector<std::pair<std::string, std::string>> given;
-  std::optional<std::string> config;
-  for (int k = first; k < argc; ++k) {
-    std::string arg = argv[k];
-    if (arg.rfind("--", 0) != 0 || arg.size() == 2)
-      throw UsageError{"unexpected argument " + quoted(arg) + ": options are written --name value"};
-    std::string name = arg.substr(2), value;
-    const auto eq = name.find('=');
-    if (eq != std::string::npos) {
-      value = name.substr(eq + 1);
-      name = name.substr(0, eq);
-    } else if (flags_.count(name)) {
-      value = "true";
-    } else {
-      if (k + 1 >= argc || std::string_view(argv[k + 1]).rfind("--", 0) == 0)
-        throw UsageError{"option --" + name + " needs a value (allowed: --" + name + " VALUE or --" + name + "=VALUE)"};
-      value = argv[++k];
-    }
-    if (name == "config" && known_.count("config")) {
-      config = value;
-    } else {
-      given.emplace_back(name, value);
-    }
-  }
-  for (std::size_t k = 0; k < given.size(); ++k)
-    for (std::size_t j = 0; j < k; ++j)
-      if (given[j].first == given[k].first)
-        throw UsageError{"option --" + given[k].first + ": given twice, '" + given[j].second + "' and '" +
-                         given[k].second + "' (allowed: once on the command line; a config file's value is overridden)"};
-  if (config) read_toml(*config);
-  for (const auto& [name, value] : given) {
-    set_checked(name, value, "command line");
-    origin_.erase(name);  // the command line overrides the file
-  }
-  if (config) values_["config"] = *config;
+void Options::set_given(const std::string& name, const std::string& value) {
+  origin_.erase(name);  // the command line overrides the file
+  check(name, value);
+  values_[name] = value;
+  defaulted_.erase(name);
 }
 
+// The config file is read with toml++, not CLI11's config reader: CLI11 2.1's reader reports
+// neither the line of a bad value nor the nearest valid key, and takes a [run] table for a
+// subcommand's section instead of refusing it.
 void Options::read_toml(const std::string& path) {
   toml::table table;
   try {
@@ -124,6 +98,8 @@ void Options::read_toml(const std::string& path) {
        << e.source().begin.line << "; allowed: a readable TOML file of option = value lines)";
     throw UsageError{os.str()};
   }
+  std::set<std::string> known;
+  for (const OptionSpec* s : specs_) known.insert(s->name);
   for (const auto& [key, node] : table) {
     const std::string name(key.str());
     const std::string where = "config file " + path + ", line " + std::to_string(node.source().begin.line);
@@ -149,8 +125,10 @@ void Options::read_toml(const std::string& path) {
     } else {
       throw UsageError{"option " + name + " (" + where + "): unsupported value type (allowed: a string, number, boolean or array of numbers)"};
     }
-    set_checked(name, value, where);
+    if (!known.count(name)) refuse_unknown(name, where);
     origin_[name] = where;
+    check(name, value);
+    values_[name] = value;
   }
 }
 
@@ -167,6 +145,11 @@ std::string Options::text(const std::string& name, const std::string& fallback) 
   return it == values_.end() ? fallback : it->second;
 }
 
+std::string Options::text(const std::string& name) const {
+  const OptionSpec* s = spec(name);
+  return text(name, s ? s->fallback : "");
+}
+
 std::string Options::choice(const std::string& name, const std::string& fallback,
                             const std::vector<std::string>& allowed) const {
   const std::string v = text(name, fallback);
@@ -177,50 +160,45 @@ std::string Options::choice(const std::string& name, const std::string& fallback
   fail(name, "value " + quoted(v) + " is not allowed (allowed: " + list + ")");
 }
 
-double Options::real(const std::string& name, double fallback, double lo, double hi, bool lo_open, bool hi_open,
-                     const std::string& range) const {
+double Options::real(const std::string& name, double fallback) const {
   const auto it = values_.find(name);
   if (it == values_.end()) return fallback;
+  check(name, it->second);
   const auto v = parse_real(it->second);
-  if (!v) fail(name, "value " + quoted(it->second) + " is not a finite number (allowed: " + range + ")");
-  const bool below = lo_open ? !(*v > lo) : !(*v >= lo);
-  const bool above = hi_open ? !(*v < hi) : !(*v <= hi);
-  if (below || above) fail(name, "value " + it->second + " is out of range (allowed: " + range + ")");
+  if (!v) fail(name, "value " + quoted(it->second) + " is not a finite number");
   return *v;
 }
 
-std::int64_t Options::integer(const std::string& name, std::int64_t fallback, std::int64_t lo, std::int64_t hi) const {
+double Options::real(const std::string& name) const {
+  const auto v = parse_real(text(name));
+  if (!v) return real(name, 0.0);  // the value's own error
+  return real(name, *v);
+}
+
+std::int64_t Options::integer(const std::string& name, std::int64_t fallback) const {
   const auto it = values_.find(name);
   if (it == values_.end()) return fallback;
-  std::int64_t v = 0;
-  const char* b = it->second.data();
-  const char* e = b + it->second.size();
-  auto [ptr, ec] = std::from_chars(b, e, v);
-  std::ostringstream range;
-  range << "an integer in [" << lo << ", " << hi << "]";
-  if (ec != std::errc() || ptr != e) fail(name, "value " + quoted(it->second) + " is not an integer (allowed: " + range.str() + ")");
-  if (v < lo || v > hi) fail(name, "value " + it->second + " is out of range (allowed: " + range.str() + ")");
-  return v;
+  check(name, it->second);
+  const auto v = parse_integer(it->second);
+  if (!v) fail(name, "value " + quoted(it->second) + " is not an integer");
+  return *v;
+}
+
+std::int64_t Options::integer(const std::string& name) const {
+  const auto v = parse_integer(text(name));
+  if (!v) return integer(name, 0);
+  return integer(name, *v);
 }
 
 std::vector<double> Options::reals(const std::string& name, std::size_t count) const {
   const std::string s = text(name, "");
-  std::vector<double> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto first = item.find_first_not_of(" \t");
-    const auto last = item.find_last_not_of(" \t");
-    item = first == std::string::npos ? "" : item.substr(first, last - first + 1);
-    const auto v = parse_real(item);
-    if (!v) fail(name, "entry " + quoted(item) + " is not a finite number (allowed: " + std::to_string(count) +
-                           " comma-separated finite numbers)");
-    out.push_back(*v);
-  }
-  if (out.size() != count)
-    fail(name, std::to_string(out.size()) + " numbers given (allowed: exactly " + std::to_string(count) +
+  const auto v = parse_reals(s);
+  if (!v) fail(name, "value " + quoted(s) + " has an entry that is not a finite number (allowed: " + std::to_string(count) +
+                         " comma-separated finite numbers)");
+  if (v->size() != count)
+    fail(name, std::to_string(v->size()) + " numbers given (allowed: exactly " + std::to_string(count) +
                    " comma-separated finite numbers, row-major)");
-  return out;
+  return *v;
 }
 
 }  // namespace kinsph::cli

@@ -24,8 +24,6 @@ constexpr const char* kParameter = "param.";
 
 }  // namespace
 
-std::set<std::string> checkpoint_option_names() { return {"checkpoint", "checkpoint-every", "restart"}; }
-
 std::optional<io::CheckpointData> load_restart(Options& o) {
   if (!o.given("restart")) return std::nullopt;
   const std::string path = o.text("restart", "");

@@ -14,8 +14,6 @@
 
 namespace kinsph::cli {
 
-std::set<std::string> checkpoint_option_names();
-
 /// With --restart FILE: read and verify the checkpoint and give every parameter it records to
 /// `options` (an option given again must have the recorded value unless it is one that may
 /// change on a restart). UsageError naming --restart if the file is refused.

@@ -44,12 +44,7 @@ std::string describe_difference(double S, double S_exact) {
 
 }  // namespace
 
-int run_command(int argc, char** argv) {
-  auto names = solver_option_names();
-  for (const auto& name : checkpoint_option_names()) names.insert(name);
-  names.insert("vtk");
-  Options o(names, {"quiet", "force"});
-  o.parse(argc, argv, 2);
+int run_command(Options& o) {
   // Before anything is computed: every output writable, no two the same file.
   check_output_paths(given_outputs(o, {"out", "summary", "checkpoint"}));
   refuse_inapplicable(o, o.text("method", "sph"));
@@ -60,9 +55,9 @@ int run_command(int argc, char** argv) {
     throw UsageError{"option --checkpoint/--restart: not available for --method " + method + " (allowed: --method sph)"};
 
   const bool quiet = o.flag("quiet");
-  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1, 1, 1024)));
-  const double t_end = o.real("t-end", 10, 0.0, 1e9, false, false, allowed_text("t-end"));
-  const double every = o.real("every", 0.1, 0.0, 1e9, true, false, allowed_text("every"));
+  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1)));
+  const double t_end = o.real("t-end", 10);
+  const double every = o.real("every", 0.1);
   const DoiModel model = make_model(o);
 
   RunSummary summary;
@@ -90,9 +85,9 @@ int run_command(int argc, char** argv) {
   std::unique_ptr<CheckpointWriter> checkpoint;
   if (o.given("checkpoint"))
     checkpoint = std::make_unique<CheckpointWriter>(
-        o.text("checkpoint", ""), o.real("checkpoint-every", 1.0, 0.0, 1e9, true, false, "a finite number in (0, 1e9]"),
+        o.text("checkpoint", ""), o.real("checkpoint-every"),
         resolved_parameters(o), clock, restart ? &*restart : nullptr);
-  if (method == "sph" || method == "bd") summary.N = static_cast<std::size_t>(o.integer("N", 0, 0, std::int64_t{1} << 31));
+  if (method == "sph" || method == "bd") summary.N = static_cast<std::size_t>(o.integer("N", 0));
 
   ObserverList observers;
   std::unique_ptr<CsvObserver> csv;
@@ -164,7 +159,7 @@ int run_command(int argc, char** argv) {
   const bool elongation = o.text("flow", "") == "elongation";
   double S_exact = 0;
   if (elongation) {
-    S_exact = steady_order_parameter(elongation_steady_state(model.U, o.real("Pe", 2, -1e6, 1e6, false, false, "")));
+    S_exact = steady_order_parameter(elongation_steady_state(model.U, o.real("Pe", 2)));
     summary.extra["S_exact"] = S_exact;
   }
   if (o.given("summary")) write_summary_json(o.text("summary", ""), summary);
@@ -186,12 +181,10 @@ int run_command(int argc, char** argv) {
   return 0;
 }
 
-int exact_command(int argc, char** argv) {
-  Options o({"U", "Pe", "profile", "points"}, {});
-  o.parse(argc, argv, 2);
+int exact_command(Options& o) {
   if (o.given("profile")) check_output_paths({{"profile", o.text("profile", "")}});
-  const double U = o.real("U", 7.5, 0.0, 1e4, false, false, "a finite number in [0, 1e4]");
-  const double Pe = o.real("Pe", 2.0, -1e4, 1e4, false, false, "a finite number in [-1e4, 1e4]");
+  const double U = o.real("U");
+  const double Pe = o.real("Pe");
   const auto states = elongation_steady_states(U, Pe);
   // S as `run` reports it (>= 0, order_parameter.hpp); the sign of <P2(cos theta)> about the
   // stretch axis z tells the prolate branch (+) from the oblate one (-).
@@ -205,7 +198,7 @@ int exact_command(int argc, char** argv) {
   }
   if (o.given("profile")) {
     const std::string path = o.text("profile", "");
-    const auto points = o.integer("points", 361, 2, 1000000);
+    const auto points = o.integer("points");
     std::FILE* f = std::fopen(path.c_str(), "w");
     if (!f) throw UsageError{"option --profile: cannot open '" + path + "' for writing"};
     std::fprintf(f, "theta,psi\n");

@@ -7,6 +7,7 @@
 #include "kinsph/solvers/stress.hpp"
 #include "kinsph/version.hpp"
 #include "tools/options.hpp"
+#include "tools/value_checks.hpp"
 
 namespace kinsph::cli {
 

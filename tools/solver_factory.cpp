@@ -46,14 +46,8 @@ std::vector<std::string> closure_names() {
   return names;
 }
 
-std::set<std::string> solver_option_names() {
-  std::set<std::string> names;
-  for (const auto& spec : solver_option_table()) names.insert(spec.name);
-  return names;
-}
-
 void refuse_inapplicable(const Options& o, const std::string& method) {
-  for (const auto& spec : solver_option_table()) {
+  for (const auto& spec : option_table()) {
     if (!o.given(spec.name) || (spec.methods & method_bit(method))) continue;
     std::string with;
     for (const auto& [m, bit] : kMethods)
@@ -74,7 +68,7 @@ void refuse_inapplicable(const Options& o, const std::string& method) {
 
 std::string apply_accuracy_preset(Options& o, const std::string& method, const DoiModel& model, double t_end,
                                   double& predicted) {
-  const double target = o.real("accuracy", 0.0, 0.0, 0.5, true, false, allowed_text("accuracy"));
+  const double target = o.real("accuracy", 0.0);
   if (o.text("init", "isotropic") != "isotropic")
     throw UsageError{"option --accuracy: the error models are measured from an isotropic start (allowed with: --init isotropic)"};
   Resolution r;
@@ -100,9 +94,9 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
 
 DoiModel make_model(const Options& o) {
   DoiModel model;
-  model.U = o.real("U", 7.5, 0.0, 1e6, false, false, allowed_text("U"));
+  model.U = o.real("U", 7.5);
   const std::string flow = o.choice("flow", "elongation", kFlows);
-  const double Pe = o.real("Pe", 2.0, -1e6, 1e6, false, false, allowed_text("Pe"));
+  const double Pe = o.real("Pe", 2.0);
   if (o.has("kappa") && flow != "custom")
     throw UsageError{"option --kappa: given with --flow " + flow + " (allowed only with --flow custom)"};
   if (flow == "elongation") {
@@ -131,29 +125,29 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
   const std::string init(initial_state_names.name(pick(o, initial_state_names, InitialState::isotropic)));
   if (method == "sph") {
     SphOptions s;
-    s.N = static_cast<std::size_t>(o.integer("N", static_cast<std::int64_t>(s.N), 1, std::int64_t{1} << 31));
-    s.H = o.real("H", s.H, 0.0, pi_over_4, true, false, allowed_text("H"));
+    s.N = static_cast<std::size_t>(o.integer("N", static_cast<std::int64_t>(s.N)));
+    s.H = o.real("H", s.H);
     s.width = pick(o, width_names, s.width);
     s.kernel = pick(o, kernel_names, s.kernel);
     s.search = pick(o, search_names, s.search);
     s.integrator = pick(o, integrator_names, s.integrator);
     // `auto` (the command's default): a safety factor times the stable-step estimate, before every step.
     s.auto_step = o.text("dt", "auto") == "auto";
-    if (!s.auto_step) s.dt = o.real("dt", s.dt, 0.0, 1e6, true, false, allowed_text("dt"));
-    s.tol = o.real("tol", s.tol, 0.0, 1.0, true, false, allowed_text("tol"));
+    if (!s.auto_step) s.dt = o.real("dt", s.dt);
+    s.tol = o.real("tol", s.tol);
     s.mean_field = pick(o, mean_field_names, s.mean_field);
     s.pilot = pick(o, pilot_names, s.pilot);
-    s.seed = static_cast<std::uint64_t>(o.integer("seed", static_cast<std::int64_t>(s.seed), 0, std::numeric_limits<std::int64_t>::max()));
+    s.seed = static_cast<std::uint64_t>(o.integer("seed", static_cast<std::int64_t>(s.seed)));
     s.init = init;
     return std::make_unique<SphSolver>(model, s);
   }
   if (method == "spectral") {
     SpectralOptions s;
-    s.L = static_cast<int>(o.integer("L", s.L, 2, 64));
+    s.L = static_cast<int>(o.integer("L", s.L));
     if (s.L % 2) throw UsageError{"option --L: value " + std::to_string(s.L) + " is odd (allowed: " + allowed_text("L") + ")"};
-    s.tol = o.real("tol", s.tol, 0.0, 1.0, true, false, allowed_text("tol"));
+    s.tol = o.real("tol", s.tol);
     s.init = init;
-    s.perturb = o.real("perturb", s.perturb, -0.1, 0.1, false, false, allowed_text("perturb"));
+    s.perturb = o.real("perturb", s.perturb);
     return std::make_unique<SpectralSolver>(model, s);
   }
   if (method == "closure") {
@@ -161,18 +155,19 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
     c.closure = parse_closure_kind(o.choice("closure", closure_name(c.closure), closure_names()));
     if (o.text("dt", "") == "auto")
       throw UsageError{"option --dt: value 'auto' has no stability estimate for --method closure (allowed: a number in (0, 1])"};
-    c.dt = o.real("dt", c.dt, 0.0, 1.0, true, false, "a number in (0, 1]");
+    c.dt = o.real("dt", c.dt);
+    if (c.dt > 1.0) throw UsageError{"option --dt: value " + o.text("dt", "") + " is out of range for --method closure (allowed: a number in (0, 1])"};
     if (init == "fibonacci") throw UsageError{"option --init: value 'fibonacci' has no meaning for --method closure (allowed: isotropic|nematic-x|nematic-y|nematic-z)"};
     c.init = init;
-    c.perturb = o.real("perturb", c.perturb, -0.1, 0.1, false, false, allowed_text("perturb"));
+    c.perturb = o.real("perturb", c.perturb);
     return std::make_unique<ClosureSolver>(model, c);
   }
   BrownianOptions b;
-  b.N = static_cast<std::size_t>(o.integer("N", static_cast<std::int64_t>(b.N), 1, std::int64_t{1} << 31));
+  b.N = static_cast<std::size_t>(o.integer("N", static_cast<std::int64_t>(b.N)));
   if (o.text("dt", "") == "auto")
     throw UsageError{"option --dt: value 'auto' has no stability estimate for --method bd (allowed: a finite number in (0, 1e6])"};
-  b.dt = o.real("dt", b.dt, 0.0, 1e6, true, false, "a finite number in (0, 1e6]");
-  b.seed = static_cast<std::uint64_t>(o.integer("seed", static_cast<std::int64_t>(b.seed), 0, std::numeric_limits<std::int64_t>::max()));
+  b.dt = o.real("dt", b.dt);
+  b.seed = static_cast<std::uint64_t>(o.integer("seed", static_cast<std::int64_t>(b.seed)));
   b.init = init;
   return std::make_unique<BrownianSolver>(model, b);
 }

@@ -8,8 +8,6 @@
 
 namespace kinsph::cli {
 
-/// Options every method-running sub-command accepts.
-std::set<std::string> solver_option_names();
 /// The --closure values, in the library's order.
 std::vector<std::string> closure_names();
 /// UsageError for a given option that `method` (or the chosen flow, integrator, width rule) does

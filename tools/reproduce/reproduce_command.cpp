@@ -45,13 +45,8 @@ std::string allowed_figures() {
 
 }  // namespace
 
-int reproduce_command(int argc, char** argv) {
-  // Figure names come first, then options.
-  std::vector<std::string> wanted;
-  int first_option = 2;
-  for (; first_option < argc && std::strncmp(argv[first_option], "--", 2) != 0; ++first_option) wanted.emplace_back(argv[first_option]);
-  Options o({"out-dir", "threads"}, {});
-  o.parse(argc, argv, first_option);
+int reproduce_command(Options& o) {
+  const std::vector<std::string>& wanted = o.names;
   if (wanted.empty()) throw UsageError{"reproduce: no figure named (allowed: " + allowed_figures() + ")"};
   std::vector<std::string> figures;
   for (const auto& w : wanted) {
@@ -68,8 +63,8 @@ int reproduce_command(int argc, char** argv) {
   const auto has = [&](const char* n) { return std::find(figures.begin(), figures.end(), n) != figures.end(); };
   const bool both_10_11 = has("fig10") && has("fig11");
 
-  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1, 1, 1024)));
-  const std::string dir = o.text("out-dir", ".");
+  if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1)));
+  const std::string dir = o.text("out-dir");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
