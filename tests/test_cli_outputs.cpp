@@ -103,3 +103,31 @@ TEST_CASE("an unwritable output fails at once, with one line, before any compute
     CHECK_FALSE(fs::exists(rows));  // refused before the first row was computed
   }
 }
+
+TEST_CASE("a checkpoint write that fails mid-run: one message, non-zero exit, the last good checkpoint and CSV kept") {
+  // The tests run as root, whom permissions do not stop; a folder does. The writer writes FILE.tmp
+  // and renames it onto FILE, so a folder FILE.tmp makes every write fail (open: EISDIR) while the
+  // up-front check of --checkpoint FILE, an existing writable file, passes.
+  for (const char* name : {"fail.csv", "fail.ckpt", "fail.ckpt.tmp", "whole.csv"}) fresh(name);
+  REQUIRE(run("run " + kCase + " --t-end 1 --out " + at("whole.csv")).status == 0);
+  REQUIRE(run("run " + kCase + " --t-end 0.5 --out " + at("fail.csv") + " --checkpoint " + at("fail.ckpt")).status == 0);
+  const std::string good = kinsph_test::slurp(at("fail.ckpt")), rows = kinsph_test::slurp(at("fail.csv"));
+  REQUIRE(!good.empty());
+  fs::create_directory(at("fail.ckpt.tmp"));
+  // Restarted at t = 0.5, the run computes to t = 0.75, where its first checkpoint write fails.
+  const auto r = run("run --restart " + at("fail.ckpt") + " --t-end 1 --out " + at("fail.csv") + " --checkpoint " +
+                     at("fail.ckpt") + " --checkpoint-every 0.25 --quiet");
+  INFO(r.err);
+  CHECK(r.status == 1);
+  CHECK(count_lines(r.err) == 1);
+  CHECK(r.err.find("fail.ckpt.tmp") != std::string::npos);
+  CHECK(kinsph_test::slurp(at("fail.ckpt")) == good);
+  const std::string after = kinsph_test::slurp(at("fail.csv"));
+  CHECK(after.compare(0, rows.size(), rows) == 0);  // the rows up to the checkpoint, untouched
+  CHECK(after.back() == '\n');                      // and no half-written row after them
+  // The kept checkpoint still restarts: once the obstacle is gone the run ends as if never interrupted.
+  fs::remove(at("fail.ckpt.tmp"));
+  const auto resumed = run("run --restart " + at("fail.ckpt") + " --t-end 1 --out " + at("fail.csv") + " --quiet");
+  REQUIRE_MESSAGE(resumed.status == 0, resumed.err);
+  CHECK(kinsph_test::slurp(at("fail.csv")) == kinsph_test::slurp(at("whole.csv")));
+}

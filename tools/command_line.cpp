@@ -25,7 +25,7 @@ class TableHelp final : public CLI::FormatterBase {
     for (const auto& c : command_table())
       if (name == c.name) out += std::string("  kinsph ") + c.name + " " + c.usage + "\n";
     out += "options:\n";
-    for (const OptionSpec* spec : options_of(name)) out += "  " + option_help(*spec) + "\n";
+    for (const OptionSpec* spec : options_of(name)) out += "  " + option_help(*spec, name) + "\n";
     out += "  --help, -h: this help\n";
     for (const auto& c : command_table())
       if (name == c.name && *c.notes) out += std::string(c.notes) + "\n";

@@ -82,12 +82,7 @@ void write_gnuplot_png(const std::string& png, const std::vector<double>& y_face
 
 int couette_command(Options& o) {
   const std::string method = o.choice("method", "sph", {"sph", "spectral", "bd", "closure"});
-  // The gap's defaults: the paper's shear case (U = 4) at nominal Pe 4, elastic enough to show.
-  for (const auto& [k, v] : std::vector<std::pair<const char*, const char*>>{
-           {"U", "4"}, {"t-end", "4"}, {"every", "0.25"}, {"dt", method == "bd" ? "0.002" : "0.025"},
-           {"integrator", "euler"}, {"N", method == "bd" ? "20000" : "300"}, {"H", "0.5"}, {"L", "16"}})
-    o.set_default(k, v);
-  apply_defaults(o, method);
+  apply_defaults(o, method, "couette");
   const std::string prefix = o.text("out");
   check_output_paths(
       given_outputs(o, {"summary", "png"}, {{"out", prefix + "_velocity.csv"}, {"out", prefix + "_stress.csv"}}));

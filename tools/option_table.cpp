@@ -159,27 +159,20 @@ unsigned method_bit(const std::string& method) {
   return kBd;  // an unknown name: the command's choice("method") refuses it with the allowed list
 }
 
-std::string option_help(const OptionSpec& spec) {
-  // Each method's defaults, as the commands fill them in (computed once, for the help only).
-  static const auto defaults = [] {
-    std::vector<std::pair<std::string, Options>> d;
-    for (const auto& [m, bit] : kMethods) {
-      Options o(options_of("run"));
-      apply_defaults(o, m);
-      d.emplace_back(m, o);
-    }
-    return d;
-  }();
+std::string option_help(const OptionSpec& spec, const std::string& command) {
   std::string out = "--" + spec.name + (spec.unit.empty() ? "" : " [" + spec.unit + "]") + ": " + spec.meaning +
                     "\n      allowed: " + spec.allowed;
   if (!spec.fallback.empty()) return out + "; default: " + spec.fallback;
   if (!(spec.commands & kMethodCommands)) return out;
+  // Each method's default, as `command` fills it in.
   std::string given;
   std::vector<std::string> values;
-  for (std::size_t k = 0; k < defaults.size(); ++k) {
-    if (!(spec.methods & kMethods[k].bit) || !defaults[k].second.has(spec.name)) continue;
-    values.push_back(defaults[k].second.text(spec.name, ""));
-    given += (given.empty() ? "" : ", ") + defaults[k].first + " " + values.back();
+  for (const auto& [method, bit] : kMethods) {
+    Options o(options_of(command));
+    apply_defaults(o, method, command);
+    if (!(spec.methods & bit) || !o.has(spec.name)) continue;
+    values.push_back(o.text(spec.name, ""));
+    given += (given.empty() ? "" : ", ") + std::string(method) + " " + values.back();
   }
   // One value when every method it applies to has the same default.
   const bool same = values.size() == std::size(kMethods) &&

@@ -64,8 +64,8 @@ const OptionSpec& solver_option(const std::string& name);
 inline const std::string& allowed_text(const std::string& name) { return solver_option(name).allowed; }
 unsigned method_bit(const std::string& method);
 
-/// The help entry of `spec`: its meaning, allowed values and default (each method's, for the
-/// methods' options).
-std::string option_help(const OptionSpec& spec);
+/// The help entry of `spec` in `command`'s help: its meaning, allowed values and default (each
+/// method's, for the methods' options).
+std::string option_help(const OptionSpec& spec, const std::string& command);
 
 }  // namespace kinsph::cli

@@ -172,7 +172,14 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
   return std::make_unique<BrownianSolver>(model, b);
 }
 
-void apply_defaults(Options& o, const std::string& method) {
+void apply_defaults(Options& o, const std::string& method, const std::string& command) {
+  if (command == "couette") {
+    // The gap's defaults: the paper's shear case (U = 4) at nominal Pe 4, elastic enough to show.
+    for (const auto& [k, v] : std::vector<std::pair<const char*, const char*>>{
+             {"U", "4"}, {"t-end", "4"}, {"every", "0.25"}, {"dt", method == "bd" ? "0.002" : "0.025"},
+             {"integrator", "euler"}, {"N", method == "bd" ? "20000" : "300"}, {"H", "0.5"}, {"L", "16"}})
+      o.set_default(k, v);
+  }
   // Each method's defaults, written as text from its options struct so that the summary records
   // exactly what the solver uses. The command's own: the paper's Fig. 5 case (elongation, U 7.5,
   // Pe 2, t_end 10, every 0.1) and, for SPH, --dt auto.

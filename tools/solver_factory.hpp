@@ -20,8 +20,9 @@ DoiModel make_model(const Options& options);
 std::string apply_accuracy_preset(Options& options, const std::string& method, const DoiModel& model, double t_end,
                                   double& predicted);
 std::unique_ptr<Solver> make_solver(const Options& options, const DoiModel& model, const std::string& method);
-/// Fill in every option of `method` that was not given (the single table of defaults).
-void apply_defaults(Options& options, const std::string& method);
+/// Fill in every option of `method` that was not given (the single table of defaults), with
+/// `command`'s own where it has them (couette: the gap's case).
+void apply_defaults(Options& options, const std::string& method, const std::string& command = "run");
 /// Every parameter the solver uses (after apply_defaults), for the summary.
 std::map<std::string, std::string> resolved_parameters(const Options& options);
 

@@ -6,8 +6,11 @@ endif()
 find_package(tomlplusplus REQUIRED)
 set(KINSPH_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 
-add_executable(fuzz_toml_options fuzz_toml_options.cpp ${PROJECT_SOURCE_DIR}/tools/options.cpp)
-target_link_libraries(fuzz_toml_options PRIVATE tomlplusplus::tomlplusplus)
+# The option table's defaults are the solvers' own (solver_factory.cpp), hence the library.
+add_executable(fuzz_toml_options fuzz_toml_options.cpp ${PROJECT_SOURCE_DIR}/tools/options.cpp
+               ${PROJECT_SOURCE_DIR}/tools/option_table.cpp ${PROJECT_SOURCE_DIR}/tools/value_checks.cpp
+               ${PROJECT_SOURCE_DIR}/tools/solver_factory.cpp)
+target_link_libraries(fuzz_toml_options PRIVATE tomlplusplus::tomlplusplus kinsph::kinsph)
 
 # The reader's own sources only (no OpenMP/TBB/Eigen): a small, fast, fully instrumented target.
 add_executable(fuzz_checkpoint fuzz_checkpoint.cpp ${PROJECT_SOURCE_DIR}/solvers/io/checkpoint_file.cpp

@@ -1,5 +1,5 @@
-// libFuzzer target: the TOML config reader of `kinsph run --config` and the typed getters every
-// value then goes through. Any input must end in a value or a UsageError — never a crash, a
+// libFuzzer target: the TOML config reader of `kinsph run --config`, the option table's checks
+// it applies, and the typed getters every value then goes through. Any input must end in a value or a UsageError — never a crash, a
 // sanitizer report or another exception.
 #include <unistd.h>
 
@@ -9,6 +9,7 @@
 #include <string>
 
 #include "tools/options.hpp"
+#include "tools/value_checks.hpp"
 
 namespace {
 
@@ -16,9 +17,8 @@ namespace {
 void read_every_value(const kinsph::cli::Options& o) {
   using kinsph::cli::UsageError;
   for (const auto& [name, value] : o.values()) {
-    try { (void)o.real(name, 0.0, -1e6, 1e6, false, false, "range"); } catch (const UsageError&) {}
-    try { (void)o.real(name, 0.0, 0.0, 1.0, true, true, "range"); } catch (const UsageError&) {}
-    try { (void)o.integer(name, 0, 1, std::int64_t{1} << 31); } catch (const UsageError&) {}
+    try { (void)o.real(name, 0.0); } catch (const UsageError&) {}
+    try { (void)o.integer(name, 0); } catch (const UsageError&) {}
     try { (void)o.flag(name); } catch (const UsageError&) {}
     try { (void)o.choice(name, "a", {"a", "b"}); } catch (const UsageError&) {}
     try { (void)o.reals(name, 9); } catch (const UsageError&) {}
@@ -37,9 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     return 0;
   }
-  kinsph::cli::Options o({"config", "method", "flow", "kappa", "U", "Pe", "N", "H", "dt", "t-end", "every", "seed",
-                          "init", "quiet", "tol", "kernel"},
-                         {"quiet"});
+  kinsph::cli::Options o(kinsph::cli::options_of("run"));
   try {
     o.read_toml(path);
   } catch (const kinsph::cli::UsageError&) {
