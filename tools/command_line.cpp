@@ -72,7 +72,11 @@ void build(CLI::App& app) {
   app.add_subcommand("version", "the version");
 }
 
-/// The parsed subcommand's values: the config file first, the command line over it.
+/// The parsed subcommand's values: the config file first, the command line over it. The refusal
+/// of an option that does not apply (refuse_inapplicable, read from the same table) is the
+/// commands' and not CLI11's excludes/needs: it turns on the values of --method, --flow,
+/// --integrator and --width, which may come from the config file or a checkpoint, not on which
+/// options are present on the command line.
 Options collect(const CLI::App& sub) {
   const std::string command = sub.get_name();
   Options o(options_of(command));

@@ -50,7 +50,6 @@ int converge_command(Options& o) {
   const double max_N = static_cast<double>(o.integer("max-N"));
   const double t_end = o.real("t-end", 10);
   const int oracle_L = static_cast<int>(o.integer("oracle-L"));
-  if (oracle_L % 2) throw UsageError{"option --oracle-L: value " + std::to_string(oracle_L) + " is odd (allowed: an even integer in [2, 64])"};
   const DoiModel model = make_model(o);
   double N1 = static_cast<double>(o.integer("N", 289));
   double H1 = o.real("H", 0.6);

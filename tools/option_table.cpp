@@ -1,7 +1,6 @@
 #include "tools/option_table.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -31,13 +30,6 @@ std::vector<std::string> names_of(const Table& table) {
   std::vector<std::string> names;
   for (const auto& [value, name] : table.entries) names.emplace_back(name);
   return names;
-}
-
-/// The shortest text that reads back as v.
-std::string text_of(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
 }
 
 constexpr std::int64_t kTwoTo31 = std::int64_t{1} << 31;

@@ -1,7 +1,6 @@
 #include "tools/options.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <sstream>
 #include <toml++/toml.h>
 
@@ -11,13 +10,6 @@ namespace kinsph::cli {
 
 namespace {
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-/// The shortest text that reads back as v.
-std::string shortest(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
 }  // namespace
 
 Options::Options(std::vector<const OptionSpec*> specs) : specs_(std::move(specs)) {}
@@ -109,7 +101,7 @@ void Options::read_toml(const std::string& path) {
     } else if (node.is_integer()) {
       value = std::to_string(*node.value<std::int64_t>());
     } else if (node.is_floating_point()) {
-      value = shortest(*node.value<double>());  // 0.3 stays "0.3": the value as written
+      value = text_of(*node.value<double>());  // 0.3 stays "0.3": the value as written
     } else if (node.is_boolean()) {
       value = *node.value<bool>() ? "true" : "false";
     } else if (const auto* arr = node.as_array()) {
@@ -117,7 +109,7 @@ void Options::read_toml(const std::string& path) {
         const auto v = (*arr)[k].value<double>();
         if (!v) throw UsageError{"option " + name + " (" + where + "): array entries must be numbers (allowed: [1, 0, ...])"};
         if (k) value += ',';
-        value += shortest(*v);
+        value += text_of(*v);
       }
     } else if (node.is_table()) {
       throw UsageError{"config file " + path + ", line " + std::to_string(node.source().begin.line) + ": table [" +

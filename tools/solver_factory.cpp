@@ -1,7 +1,5 @@
 #include "tools/solver_factory.hpp"
 
-#include <charconv>
-#include <numbers>
 #include <sstream>
 
 #include "kinsph/solvers/closure/closure_solver.hpp"
@@ -12,11 +10,11 @@
 #include "kinsph/solvers/spectral/spectral_solver.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
 #include "tools/option_table.hpp"
+#include "tools/value_checks.hpp"
 
 namespace kinsph::cli {
 
 namespace {
-constexpr double pi_over_4 = std::numbers::pi / 4;
 const std::vector<std::string> kFlows = {"elongation", "shear", "rest", "custom"};
 
 /// The value of a choice option through its enum's name table (the one list of its names).
@@ -29,13 +27,6 @@ Enum pick(const Options& o, const NameTable<Enum, Count>& table, Enum fallback) 
   } catch (const InvalidArgument&) {
     throw UsageError{"option --" + name + ": value '" + text + "' is not allowed (allowed: " + table.allowed() + ")"};
   }
-}
-
-/// The shortest text that reads back as v (0.6, not 0.59999999999999998).
-std::string text_of(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
 }
 
 }  // namespace
@@ -144,7 +135,6 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
   if (method == "spectral") {
     SpectralOptions s;
     s.L = static_cast<int>(o.integer("L", s.L));
-    if (s.L % 2) throw UsageError{"option --L: value " + std::to_string(s.L) + " is odd (allowed: " + allowed_text("L") + ")"};
     s.tol = o.real("tol", s.tol);
     s.init = init;
     s.perturb = o.real("perturb", s.perturb);

@@ -10,6 +10,12 @@ namespace {
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 }  // namespace
 
+std::string text_of(double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, result.ptr);
+}
+
 std::optional<double> parse_real(const std::string& text) {
   double v = 0;
   const char* begin = text.data();

@@ -29,6 +29,8 @@ ValueCheck word_or(std::string word, ValueCheck otherwise);
 /// `count` comma-separated finite numbers.
 ValueCheck numbers(std::size_t count);
 
+/// The shortest text that reads back as v (0.6, not 0.59999999999999998): a value as written.
+std::string text_of(double v);
 /// Parse a finite double from the whole string (no trailing characters; a leading + allowed).
 std::optional<double> parse_real(const std::string& text);
 /// Parse an integer from the whole string.
