@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "kinsph/version.hpp"
@@ -142,4 +144,61 @@ TEST_CASE("every example TOML file of examples/ runs") {
     CHECK(r.status == 0);
   }
   CHECK(seen >= 3);
+}
+
+namespace {
+
+/// The option names a command's --help lists ("  --NAME ...: meaning"), flags apart.
+std::vector<std::pair<std::string, bool>> listed_options(const std::string& command) {
+  std::vector<std::pair<std::string, bool>> names;
+  std::istringstream help(run(command + " --help").out);
+  std::string line, next;
+  std::getline(help, line);
+  while (std::getline(help, next)) {
+    if (line.rfind("  --", 0) == 0 && line.rfind("  --help", 0) != 0) {
+      const std::string name = line.substr(4, line.find_first_of(" :", 4) - 4);
+      names.emplace_back(name, next.find("allowed: a flag") != std::string::npos);
+    }
+    line = next;
+  }
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("every option a command's --help lists is one its parser takes, with a value") {
+  // The help and the parser are both built from the option table: an option in the help that the
+  // parser lacked would be "unknown", one the parser took without a value would not say so.
+  for (const char* command : {"run", "exact", "compare", "reproduce", "converge", "couette", "closure-error"}) {
+    const auto names = listed_options(command);
+    CHECK_MESSAGE(names.size() >= 2, command);
+    for (const auto& [name, flag] : names) {
+      if (flag) continue;
+      INFO(command << " --" << name);
+      const auto missing = run(std::string(command) + " --" + name);
+      CHECK(missing.status == 2);
+      CHECK(count_lines(missing.err) == 1);
+      CHECK(missing.err.find("option --" + name + " needs a value") != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("a value is checked the same way from the command line and from a TOML file") {
+  std::filesystem::create_directories(kScratch);
+  const std::string cfg = kScratch + "/same_check.toml";
+  for (const auto& [option, value, toml] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"H", "0.9", "H = 0.9"}, {"N", "2.5", "N = 2.5"}, {"kernel", "gauss", "kernel = \"gauss\""},
+           {"L", "7", "L = 7"}, {"dt", "-1", "dt = -1"}}) {
+    std::ofstream(cfg) << toml << "\n";
+    const auto cli = run("run --quiet --" + option + " " + value);
+    const auto file = run("run --quiet --config " + cfg);
+    INFO(option << ": " << cli.err << file.err);
+    REQUIRE(cli.status == 2);
+    REQUIRE(file.status == 2);
+    // "option --H: value 0.9 is out of range (...)" and "option --H (config file F, line 1): value 0.9 ..."
+    const std::string cli_what = cli.err.substr(cli.err.find(": ", cli.err.find("option --")) + 2);
+    const std::string file_what = file.err.substr(file.err.find("): ") + 3);
+    CHECK(cli_what == file_what);
+    CHECK(file.err.find("line 1") != std::string::npos);
+  }
 }

@@ -143,6 +143,8 @@ std::optional<CommandLine> parse_command_line(int argc, char** argv) {
     for (const auto& c : command_table()) allowed += std::string(c.name) + ", ";
     throw UsageError{"unknown command '" + app.remaining().front() + "' (allowed: " + allowed + "help, --version)"};
   }
+  if (const auto stray = app.remaining(); !stray.empty())  // after "--": the subcommand's parse ended there
+    throw UsageError{"unexpected argument '" + stray.front() + "': options are written --name value"};
   return CommandLine{command, collect(*chosen.front())};
 }
 
