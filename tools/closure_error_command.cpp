@@ -47,9 +47,7 @@ class ErrorRecorder final : public Observer {
 int closure_error_command(Options& o) {
   check_output_paths(given_outputs(o, {"out", "summary"}));  // before the trajectory is computed, not after
   const std::string method = o.choice("method", "spectral", {"spectral", "sph", "bd"});
-  std::vector<std::string> allowed = closure_names();
-  allowed.push_back("all");
-  const std::string which = o.choice("closure", "all", allowed);
+  const std::string which = o.text("closure");  // a closure's name or all (its table entry)
   o.set("method", method);
   o.set("closure", which);
   apply_defaults(o, method);

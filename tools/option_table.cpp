@@ -39,15 +39,15 @@ std::vector<OptionSpec> make_table() {
   const auto not_aligned = [](InitialState s) { return !is_aligned(s); };
   const unsigned all_but_converge = kMethodCommands & ~kConvergeCommand;
   const unsigned all_but_couette = kMethodCommands & ~kCouetteCommand;
-  const std::vector<std::string> methods = {"sph", "spectral", "bd", "closure"};
-  const std::vector<std::string> flows = {"elongation", "shear", "rest", "custom"};
+  std::vector<std::string> methods;
+  for (const auto& m : kMethods) methods.emplace_back(m.name);
   std::vector<std::string> closures_or_all = closure_names();
   closures_or_all.push_back("all");
   return {
       // The methods' options: the commands that run a method read them through make_model and make_solver.
       {"config", kAllMethods, "", "a readable TOML file of name = value lines", "options from a file; the command line overrides it", any_value()},
-      {"method", kAllMethods, "", choices("sph|spectral|bd|closure"), "the solution method", one_of(methods), all_but_converge},
-      {"flow", kAllMethods, "", choices("elongation|shear|rest|custom"), "the velocity gradient kappa (shear: v_y = Pe x)", one_of(flows), all_but_couette},
+      {"method", kAllMethods, "", choices(join(methods, "|")), "the solution method", one_of(methods), all_but_converge},
+      {"flow", kAllMethods, "", choices(join(flow_names(), "|")), "the velocity gradient kappa (shear: v_y = Pe x)", one_of(flow_names()), all_but_couette},
       {"kappa", kAllMethods, "D_r", "9 comma-separated finite numbers with zero trace, row-major", "kappa_ij = dv_i/dx_j of --flow custom", numbers(9), all_but_couette},
       {"U", kAllMethods, "", "a finite number in [0, 1e6]", "nematic strength of the Maier-Saupe potential", real_in(0, 1e6, Ends::closed)},
       {"Pe", kAllMethods, "D_r", "a finite number in [-1e6, 1e6]", "rate of the elongation or shear", real_in(-1e6, 1e6, Ends::closed), all_but_couette},
@@ -109,6 +109,11 @@ std::vector<OptionSpec> make_table() {
 }
 
 }  // namespace
+
+const std::vector<std::string>& flow_names() {
+  static const std::vector<std::string> names = {"elongation", "shear", "rest", "custom"};
+  return names;
+}
 
 const std::vector<CommandSpec>& command_table() {
   static const std::vector<CommandSpec> table = {

@@ -20,6 +20,9 @@ struct MethodBit {
 /// Every --method value with its bit, in the order the help and the errors list them.
 inline constexpr MethodBit kMethods[] = {{"sph", kSph}, {"spectral", kSpectral}, {"bd", kBd}, {"closure", kClosure}};
 
+/// Every --flow value.
+const std::vector<std::string>& flow_names();
+
 enum CommandBits : unsigned {
   kRunCommand = 1,
   kCompareCommand = 2,

@@ -162,9 +162,8 @@ double Options::real(const std::string& name, double fallback) const {
 }
 
 double Options::real(const std::string& name) const {
-  const auto v = parse_real(text(name));
-  if (!v) return real(name, 0.0);  // the value's own error
-  return real(name, *v);
+  const OptionSpec* s = spec(name);
+  return real(name, s ? parse_real(s->fallback).value_or(0.0) : 0.0);
 }
 
 std::int64_t Options::integer(const std::string& name, std::int64_t fallback) const {
@@ -177,9 +176,8 @@ std::int64_t Options::integer(const std::string& name, std::int64_t fallback) co
 }
 
 std::int64_t Options::integer(const std::string& name) const {
-  const auto v = parse_integer(text(name));
-  if (!v) return integer(name, 0);
-  return integer(name, *v);
+  const OptionSpec* s = spec(name);
+  return integer(name, s ? parse_integer(s->fallback).value_or(0) : 0);
 }
 
 std::vector<double> Options::reals(const std::string& name, std::size_t count) const {

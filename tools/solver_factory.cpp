@@ -15,7 +15,6 @@
 namespace kinsph::cli {
 
 namespace {
-const std::vector<std::string> kFlows = {"elongation", "shear", "rest", "custom"};
 
 /// The value of a choice option through its enum's name table (the one list of its names).
 template <class Enum, std::size_t Count>
@@ -86,7 +85,7 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
 DoiModel make_model(const Options& o) {
   DoiModel model;
   model.U = o.real("U", 7.5);
-  const std::string flow = o.choice("flow", "elongation", kFlows);
+  const std::string flow = o.choice("flow", "elongation", flow_names());
   const double Pe = o.real("Pe", 2.0);
   if (o.has("kappa") && flow != "custom")
     throw UsageError{"option --kappa: given with --flow " + flow + " (allowed only with --flow custom)"};
