@@ -8,8 +8,6 @@
 
 namespace kinsph::cli {
 
-/// Options every method-running sub-command accepts.
-std::set<std::string> solver_option_names();
 /// The --closure values, in the library's order.
 std::vector<std::string> closure_names();
 /// UsageError for a given option that `method` (or the chosen flow, integrator, width rule) does
@@ -22,8 +20,9 @@ DoiModel make_model(const Options& options);
 std::string apply_accuracy_preset(Options& options, const std::string& method, const DoiModel& model, double t_end,
                                   double& predicted);
 std::unique_ptr<Solver> make_solver(const Options& options, const DoiModel& model, const std::string& method);
-/// Fill in every option of `method` that was not given (the single table of defaults).
-void apply_defaults(Options& options, const std::string& method);
+/// Fill in every option of `method` that was not given (the single table of defaults), with
+/// `command`'s own where it has them (couette: the gap's case).
+void apply_defaults(Options& options, const std::string& method, const std::string& command = "run");
 /// Every parameter the solver uses (after apply_defaults), for the summary.
 std::map<std::string, std::string> resolved_parameters(const Options& options);
 
