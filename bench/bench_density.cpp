@@ -4,7 +4,8 @@
 // largest case stays a few seconds per pass on this machine.
 // Counters: pair_evals_per_second (kept pairs / wall second, all threads) and
 // pair_evals_per_second_per_thread; rms errors of ψ and ∇ψ against the exact Watson density,
-// for the accuracy-per-second comparison of the kernels.
+// for the accuracy-per-second comparison of the kernels. Each label names the instruction set
+// that ran; KINSPH_ISA=sse2|avx2|avx512 caps the automatic choice (kernels/instruction_set_cap.hpp).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -15,6 +16,7 @@
 #include <numbers>
 #include <random>
 #include <tuple>
+#include <vector>
 
 #include "kinsph/core/particle_store.hpp"
 #include "kinsph/core/watson.hpp"
@@ -92,7 +94,8 @@ void report(benchmark::State& st, std::uint64_t pairs_per_pass, int threads, con
   st.counters["grad_rel_rms_error"] = std::sqrt(g2 / gg);
 }
 
-// args: N, threads, kernel (0 cusp, 1 spline, 2 wendland), instruction set (0 best, 1 sse2)
+// args: N, threads, kernel (0 cusp, 1 spline, 2 wendland), instruction set (0 the automatic
+// choice, capped by KINSPH_ISA; 1 sse2); the label names the set that ran.
 void BM_density_gradient(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
   const int threads = static_cast<int>(st.range(1));
@@ -128,6 +131,43 @@ void BM_density_gradient_scalar_reference(benchmark::State& st) {
   report(st, pairs, 1, s.store, cpu);
 }
 
+// The instruction sets side by side (for docs/benchmarks.md's per-set table): each set this CPU
+// runs, forced, one thread, every kernel, through the particle sums (queries in groups where the
+// set groups them) and through the point sums (every query alone: density_and_gradient_at at the
+// particles' own positions, the same pairs). args: N, kernel, set (0 sse2, 1 avx2, 2 avx512),
+// path (0 particles, 1 points). A set the CPU lacks is skipped with a message.
+void BM_density_gradient_set(benchmark::State& st) {
+  static constexpr const char* set_names[] = {"sse2", "avx2", "avx512"};
+  const auto n = static_cast<std::size_t>(st.range(0));
+  const auto kind = static_cast<KernelKind>(st.range(1));
+  const char* isa = set_names[st.range(2)];
+  const bool points = st.range(3) == 1;
+  if (pair_sums::find_range_functions(isa) == nullptr) {
+    st.SkipWithError("this CPU does not run the instruction set");
+    return;
+  }
+  State& s = state(n, kind);
+  DensityEstimator est(kind);
+  est.use_instruction_set(isa);
+  est.prepare(s.store);
+  omp_set_num_threads(1);
+  std::vector<Eigen::Vector3d> at(points ? n : 0), gradient(at.size());
+  std::vector<double> psi(at.size());
+  for (std::size_t i = 0; i < at.size(); ++i) at[i] = {s.store.x[i], s.store.y[i], s.store.z[i]};
+  const double cpu0 = process_cpu_seconds();
+  std::uint64_t pairs = 0;
+  for (auto _ : st) {
+    pairs = points ? est.density_and_gradient_at(s.search, s.store, at, psi, gradient)
+                   : est.density_and_gradient(s.search, s.store);
+    benchmark::ClobberMemory();
+  }
+  const double cpu = process_cpu_seconds() - cpu0;
+  for (std::size_t i = 0; i < at.size(); ++i)  // for the error counters
+    s.store.psi[i] = psi[i], s.store.gx[i] = gradient[i].x(), s.store.gy[i] = gradient[i].y(), s.store.gz[i] = gradient[i].z();
+  st.SetLabel(std::string(to_string(kind)) + "/" + est.instruction_set() + (points ? "/single" : "/groups"));
+  report(st, pairs, 1, s.store, cpu);
+}
+
 // The fused cusp sum at every size and 1, 2 threads; the baseline (SSE2) build of the same sum
 // and the spline and Wendland kernels single-threaded up to 10⁵ (the comparisons the docs
 // quote), leaving 10⁶ to the main case so the whole program runs in minutes on this machine.
@@ -148,6 +188,12 @@ void sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_density_gradient)
     ->Apply(sizes)
     ->ArgNames({"N", "threads", "kernel", "sse2"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.05);
+BENCHMARK(BM_density_gradient_set)
+    ->ArgsProduct({{10000}, {0, 1, 2}, {0, 1, 2}, {0, 1}})
+    ->ArgNames({"N", "kernel", "set", "points"})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.05);

@@ -14,6 +14,7 @@
 // bytes_per_particle (heap held by the solver after a step: store, stage arrays, estimator
 // constants and search scratch — there is no stored neighbour list), cpu_per_wall (process CPU
 // seconds per wall second: how many cores the step actually got on this shared machine).
+// Labels end with the instruction set of the pair sums; KINSPH_ISA=sse2|avx2|avx512 caps it.
 //
 // BM_reorder: the share of a step that permuting ψ, ∇ψ and v costs (below).
 //
@@ -37,6 +38,7 @@
 #include "kinsph/kernels/adaptive_width.hpp"
 #include "kinsph/kernels/density_sum.hpp"
 #include "kinsph/kernels/moments.hpp"
+#include "kinsph/kernels/pair_sums.hpp"
 #include "kinsph/search/search.hpp"
 
 namespace {
@@ -168,7 +170,8 @@ void BM_step(benchmark::State& st) {
   st.counters["bytes_per_particle"] = p.bytes_per_particle;
   st.counters["cpu_per_wall"] = cpu / wall;
   st.counters["threads"] = threads;
-  st.SetLabel(std::string(to_string(search)) + "/pilot-" + to_string(pilot));
+  st.SetLabel(std::string(to_string(search)) + "/pilot-" + to_string(pilot) + "/" +
+              pair_sums::best_range_functions().instruction_set);
 }
 
 // One Euler evaluation and update split into phases, on a copy of the prepared state.
@@ -237,7 +240,7 @@ void BM_step_phases(benchmark::State& st) {
     st.counters[std::string(name, std::string_view(name).size() - 2) + "_share"] = t / total;
   }
   st.counters["threads"] = threads;
-  st.SetLabel(std::string(to_string(kind)) + "/pilot-" + to_string(pilot));
+  st.SetLabel(std::string(to_string(kind)) + "/pilot-" + to_string(pilot) + "/" + est.instruction_set());
 }
 
 // What a step would save if reorder left ψ, ∇ψ and v behind (the driver recomputes them after

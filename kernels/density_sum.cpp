@@ -14,7 +14,7 @@ DensityEstimator::DensityEstimator(KernelKind kind) : kind_(kind), functions_(&p
     throw_invalid("kind", static_cast<int>(kind), "cusp, spline or wendland");
 }
 
-void DensityEstimator::use_baseline_instructions(bool on) noexcept {
+void DensityEstimator::use_baseline_instructions(bool on) {
   functions_ = on ? &pair_sums::baseline_range_functions() : &pair_sums::best_range_functions();
 }
 

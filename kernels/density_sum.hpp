@@ -69,7 +69,8 @@ class DensityEstimator {
                                         std::span<Eigen::Vector3d> gradient) const;
 
   /// Run the x86-64 baseline (SSE2) sums instead of the best the CPU offers (for comparisons).
-  void use_baseline_instructions(bool on) noexcept;
+  /// (Off: the set best_range_functions() chooses, under the cap of KINSPH_ISA.)
+  void use_baseline_instructions(bool on);
   /// Run the sums of one instruction set: "sse2", "avx2" or "avx512"; InvalidArgument if this
   /// CPU does not run it.
   void use_instruction_set(std::string_view name);

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <iterator>
 
 #include "kinsph/kernels/fast_math.hpp"
+#include "kinsph/kernels/instruction_set_cap.hpp"
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #include <immintrin.h>
@@ -65,12 +68,16 @@ const RangeFunctions* find_range_functions(std::string_view name) noexcept {
   return nullptr;
 }
 
-const RangeFunctions& best_range_functions() noexcept {
-  static const RangeFunctions* f = [] {
-    for (const char* name : {"avx512", "avx2"})
-      if (const RangeFunctions* g = find_range_functions(name)) return g;
-    return &baseline_range_functions();
-  }();
+const RangeFunctions& capped_range_functions(const char* cap) {
+  static constexpr const char* sets[] = {"avx512", "avx2", "sse2"};
+  bool runs[std::size(sets)];
+  for (std::size_t k = 0; k < std::size(sets); ++k) runs[k] = find_range_functions(sets[k]) != nullptr;
+  return *find_range_functions(sets[capped_set(sets, runs, cap)]);
+}
+
+const RangeFunctions& best_range_functions() {
+  // Chosen once; an initialisation that throws is retried (and throws again) at the next use.
+  static const RangeFunctions* f = &capped_range_functions(std::getenv(instruction_set_variable));
   return *f;
 }
 

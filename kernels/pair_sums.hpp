@@ -79,8 +79,12 @@ struct RangeFunctions {
   const char* instruction_set;
 };
 
-/// The fastest set this CPU runs (AVX-512, else AVX2+FMA, else the x86-64 baseline), chosen once.
-const RangeFunctions& best_range_functions() noexcept;
+/// The fastest set this CPU runs (AVX-512, else AVX2+FMA, else the x86-64 baseline) that is not
+/// above the cap of the environment variable KINSPH_ISA (kernels/instruction_set_cap.hpp),
+/// chosen once; InvalidArgument if KINSPH_ISA names no set or one this CPU lacks.
+const RangeFunctions& best_range_functions();
+/// The same choice under the cap `cap` (a set's name; null or empty: none), not cached.
+const RangeFunctions& capped_range_functions(const char* cap);
 /// The x86-64 baseline (SSE2, 2 doubles per vector) set, whatever the CPU.
 const RangeFunctions& baseline_range_functions() noexcept;
 /// The set named "sse2", "avx2" or "avx512" if this CPU runs it, else nullptr.

@@ -54,24 +54,36 @@ void check_close(const ParticleStore& a, const ParticleStore& b, double h_min) {
 
 }  // namespace
 
-TEST_CASE("vectorised sums match the scalar reference loop to 1e-13") {
+// Each instruction set this CPU runs (the ones KINSPH_ISA can force: instruction_set_cap.hpp).
+constexpr const char* all_sets[] = {"sse2", "avx2", "avx512"};
+
+TEST_CASE("vectorised sums of every instruction set match the scalar reference loop to 1e-13") {
   for (KernelKind kind : all_kinds) {
     const std::string kind_name = to_string(kind);
     CAPTURE(kind_name);
-    ParticleStore fast = mixed_state(3000, 11);
-    ParticleStore slow = fast;
+    ParticleStore slow = mixed_state(3000, 11);
     test::AllPairsSearch search;
-    search.build(fast);
-    DensityEstimator est(kind);
-    est.prepare(fast);
-    const std::uint64_t fast_pairs = est.density_and_gradient(search, fast);
+    search.build(slow);
     const std::size_t pairs = density_and_gradient_reference(kind, search, slow);
-    CHECK(fast_pairs == pairs);
-    check_close(slow, fast, 0.05);
-    // The density-only pass gives the same ψ as the fused one, bit for bit or to rounding.
-    ParticleStore only = fast;
-    est.density(search, only);
-    for (std::size_t i = 0; i < fast.size(); ++i) REQUIRE(only.psi[i] == doctest::Approx(fast.psi[i]).epsilon(1e-14));
+    for (const char* isa : all_sets) {
+      if (pair_sums::find_range_functions(isa) == nullptr) {
+        MESSAGE("this CPU does not run " << isa << ": not tested");
+        continue;
+      }
+      CAPTURE(std::string(isa));
+      ParticleStore fast = mixed_state(3000, 11);
+      DensityEstimator est(kind);
+      est.use_instruction_set(isa);
+      est.prepare(fast);
+      const std::uint64_t fast_pairs = est.density_and_gradient(search, fast);
+      CHECK(fast_pairs == pairs);
+      check_close(slow, fast, 0.05);
+      // The density-only pass gives the same ψ as the fused one, bit for bit or to rounding.
+      ParticleStore only = fast;
+      est.density(search, only);
+      for (std::size_t i = 0; i < fast.size(); ++i)
+        REQUIRE(only.psi[i] == doctest::Approx(fast.psi[i]).epsilon(1e-14));
+    }
   }
 }
 
@@ -112,7 +124,7 @@ TEST_CASE("queries summed in groups match queries summed one by one") {
   for (KernelKind kind : all_kinds) {
     const std::string kind_name = to_string(kind);
     CAPTURE(kind_name);
-    for (const char* isa : {"sse2", "avx2", "avx512"}) {
+    for (const char* isa : all_sets) {
       if (pair_sums::find_range_functions(isa) == nullptr) continue;
       CAPTURE(std::string(isa));
       static_assert(3003 % pair_sums::group_size != 0);
@@ -161,15 +173,19 @@ TEST_CASE("ranges out of order take the single path and keep every pair") {
   check_close(whole, halves, 0.05);
 }
 
-TEST_CASE("1 and 2 threads give bitwise identical results") {
-  for (KernelKind kind : all_kinds) {
+TEST_CASE("1 and 2 threads give bitwise identical results on every instruction set") {
+  for (KernelKind kind : all_kinds)
+  for (const char* isa : all_sets) {
+    if (pair_sums::find_range_functions(isa) == nullptr) continue;
     const std::string kind_name = to_string(kind);
     CAPTURE(kind_name);
+    CAPTURE(std::string(isa));
     ParticleStore one = mixed_state(4000, 13);
     CellListSearch search;
     search.build(one);
     ParticleStore two = one;
     DensityEstimator est(kind);
+    est.use_instruction_set(isa);
     est.prepare(one);
     const int saved = omp_get_max_threads();
     omp_set_num_threads(1);
