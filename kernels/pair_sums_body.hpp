@@ -112,11 +112,15 @@ struct Accumulators {
   Vec psi{}, tx{}, ty{}, tz{}, radial{};
 };
 
-/// u·u_j against cos(2h_j) for one vector of candidates: the support mask.
+/// u·u_j against cos(2h_j) for one vector of candidates already loaded: the support mask.
+[[gnu::always_inline]] inline Mask support_of(Vec x, Vec y, Vec z, Vec cos_support, Vec ux, Vec uy, Vec uz) noexcept {
+  const Vec d = ux * x + uy * y + uz * z;
+  return vabs(d) > cos_support;
+}
+/// The same from the candidates' arrays.
 [[gnu::always_inline]] inline Mask support_mask(const double* x, const double* y, const double* z,
                                                 const double* cos_support, Vec ux, Vec uy, Vec uz) noexcept {
-  const Vec d = ux * load(x) + uy * load(y) + uz * load(z);
-  return vabs(d) > load(cos_support);
+  return support_of(load(x), load(y), load(z), load(cos_support), ux, uy, uz);
 }
 
 #if KINSPH_PAIR_LANES == 8
@@ -142,13 +146,45 @@ struct Accumulators {
   _mm512_storeu_si512(idx + count, _mm512_maskz_compress_epi64(keep, slots));
   count += static_cast<std::size_t>(__builtin_popcount(keep));
 }
+#elif KINSPH_PAIR_LANES == 4
+// AVX2 has no compress instruction: a table of the 16 permutations (one per 4-lane mask) that
+// move the kept 64-bit lanes to the front, as pairs of 32-bit lanes for vpermd, then one plain
+// store. (The lane-by-lane form, one store and one dependent count update per lane, cost more
+// than the support test itself.) The count of kept lanes comes from the table too: the AVX2
+// target does not imply popcnt.
+struct LeftPackTable {
+  alignas(32) std::int32_t perm[16][8];
+  std::uint8_t kept[16];
+};
+inline constexpr LeftPackTable left_pack = [] {
+  LeftPackTable t{};
+  for (unsigned m = 0; m < 16; ++m) {
+    int out = 0;
+    for (int l = 0; l < 4; ++l)
+      if ((m >> l) & 1u) t.perm[m][2 * out] = 2 * l, t.perm[m][2 * out + 1] = 2 * l + 1, ++out;
+    t.kept[m] = static_cast<std::uint8_t>(out);
+    for (; out < 4; ++out) t.perm[m][2 * out] = 0, t.perm[m][2 * out + 1] = 1;  // beyond the count: unread
+  }
+  return t;
+}();
+inline unsigned lane_bits(Mask m) noexcept {
+  return static_cast<unsigned>(_mm256_movemask_pd(reinterpret_cast<__m256d>(m)));
+}
+inline Mask first_slots(std::size_t j) noexcept { return Mask{0, 1, 2, 3} + static_cast<long long>(j); }
+/// Append the lanes of `slots` set in `keep` to idx[count...].
+[[gnu::always_inline]] inline void compact_slots(Mask keep, Mask slots, std::int64_t* idx, std::size_t& count) noexcept {
+  const unsigned bits = lane_bits(keep);
+  const __m256i perm = _mm256_load_si256(reinterpret_cast<const __m256i*>(left_pack.perm[bits]));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(idx + count),
+                      _mm256_permutevar8x32_epi32(reinterpret_cast<__m256i>(slots), perm));
+  count += left_pack.kept[bits];
+}
+[[gnu::always_inline]] inline void compact(Mask keep, std::size_t j, std::int64_t* idx, std::size_t& count) noexcept {
+  compact_slots(keep, first_slots(j), idx, count);
+}
 #else
 [[gnu::always_inline]] inline void compact(Mask keep, std::size_t j, std::int64_t* idx, std::size_t& count) noexcept {
-#if KINSPH_PAIR_LANES == 4
-  const unsigned bits = static_cast<unsigned>(_mm256_movemask_pd(reinterpret_cast<__m256d>(keep)));
-#else
   const unsigned bits = static_cast<unsigned>(_mm_movemask_pd(reinterpret_cast<__m128d>(keep)));
-#endif
   for (std::size_t l = 0; l < lanes; ++l) {
     idx[count] = static_cast<std::int64_t>(j + l);
     count += (bits >> l) & 1u;
@@ -307,11 +343,15 @@ struct QuerySums {
   [[gnu::always_inline]] void test(std::size_t j, __m512d x, __m512d y, __m512d z, __m512d cs) noexcept {
     buf.append(support_keep(ux, uy, uz, x, y, z, cs), j);
   }
+#elif KINSPH_PAIR_LANES == 4
+  [[gnu::always_inline]] void test(std::size_t j, Vec x, Vec y, Vec z, Vec cs) noexcept {
+    buf.append(support_of(x, y, z, cs, ux, uy, uz), j);
+  }
 #endif
 };
 
-#if KINSPH_PAIR_LANES == 8
-/// A group of queries' side of the sums when they share pass 1 (AVX-512): one kept buffer holds
+#if KINSPH_PAIR_LANES >= 4
+/// A group of queries' side of the sums when they share pass 1 (AVX-512, AVX2): one kept buffer holds
 /// the union of their pairs, each slot tagged with the queries that keep it, and is gathered
 /// once; pass 2 then runs over it once per query with the other queries' lanes weighted 0.
 /// Store neighbours' supports overlap, but not wholly: the union of 8 holds 1.31–1.36× their
@@ -331,6 +371,7 @@ struct QueryGroupSums {
     for (std::size_t q = 0; q < Q; ++q) qx[q] = splat(u[3 * q]), qy[q] = splat(u[3 * q + 1]), qz[q] = splat(u[3 * q + 2]);
   }
 
+#if KINSPH_PAIR_LANES == 8
   [[gnu::always_inline]] void test(std::size_t j, __m512d x, __m512d y, __m512d z, __m512d cs) noexcept {
     __m512i tagged = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(j)), _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0));
     __mmask8 keep = 0;
@@ -342,16 +383,39 @@ struct QueryGroupSums {
     _mm512_storeu_si512(buf.idx + buf.count, _mm512_maskz_compress_epi64(keep, tagged));
     buf.count += static_cast<std::size_t>(__builtin_popcount(keep));
   }
+  /// The weights of query `tag`'s own lanes of buf[k, k + lanes), 0 in the others; counts them.
+  [[gnu::always_inline]] Vec own_weights(std::size_t k, std::int64_t tag, std::size_t& count) const noexcept {
+    const __mmask8 mine = _mm512_test_epi64_mask(_mm512_load_si512(buf.idx + k), _mm512_set1_epi64(tag));
+    count += static_cast<std::size_t>(__builtin_popcount(mine));
+    return reinterpret_cast<Vec>(_mm512_maskz_load_pd(mine, buf.w + k));
+  }
+#else
+  // AVX2: the masks are vectors, the tags ORed into the slots by lane, and the union of the
+  // group's kept lanes left-packed through the permutation table.
+  [[gnu::always_inline]] void test(std::size_t j, Vec x, Vec y, Vec z, Vec cs) noexcept {
+    Mask tagged = first_slots(j), keep{};
+    for (std::size_t q = 0; q < Q; ++q) {
+      const Mask k = support_of(x, y, z, cs, qx[q], qy[q], qz[q]);
+      tagged |= k & query_tag(q);
+      keep |= k;
+    }
+    compact_slots(keep, tagged, buf.idx, buf.count);
+  }
+  [[gnu::always_inline]] Vec own_weights(std::size_t k, std::int64_t tag, std::size_t& count) const noexcept {
+    Mask slots;
+    __builtin_memcpy(&slots, buf.idx + k, sizeof slots);
+    const Mask mine = (slots & tag) != 0;
+    count += left_pack.kept[lane_bits(mine)];
+    return select(mine, load(buf.w + k), Vec{});
+  }
+#endif
 
   [[gnu::always_inline]] void evaluate(std::size_t n) noexcept {
     for (std::size_t q = 0; q < Q; ++q) {
       Accumulators a = acc[q];  // a local copy, as in QuerySums::evaluate
       std::size_t mine_count = 0;
-      const __m512i tag = _mm512_set1_epi64(query_tag(q));
       for (std::size_t k = 0; k < n; k += lanes) {
-        const __mmask8 mine = _mm512_test_epi64_mask(_mm512_load_si512(buf.idx + k), tag);
-        mine_count += static_cast<std::size_t>(__builtin_popcount(mine));
-        const Vec w = reinterpret_cast<Vec>(_mm512_maskz_load_pd(mine, buf.w + k));
+        const Vec w = own_weights(k, query_tag(q), mine_count);
         kept_step<Shape, Gradient>(buf.x + k, buf.y + k, buf.z + k, buf.inv + k, w, qx[q], qy[q], qz[q], a);
       }
       acc[q] = a;
@@ -373,7 +437,7 @@ struct QueryGroupSums {
 #endif
 
 /// Pass 1 over a query's candidate ranges: the support test of every candidate, the kept slots
-/// appended to `sums`' buffer (QuerySums, or on AVX-512 QueryGroupSums for a group of queries),
+/// appended to `sums`' buffer (QuerySums, or on AVX-512 and AVX2 QueryGroupSums for a group),
 /// which runs pass 2 whenever that buffer is full.
 template <class Sink>
 [[gnu::always_inline]] inline void filter_ranges(const Sources& src, const SlotRange* ranges, std::size_t range_count,
@@ -402,6 +466,29 @@ template <class Sink>
     for (; j < end; j += lanes) {
       const std::size_t left = end - j;
       test(j, static_cast<__mmask8>(left >= lanes ? 0xFFu : (1u << left) - 1u));
+      sums.flush_if_full(src);
+    }
+  }
+#elif KINSPH_PAIR_LANES == 4
+  // AVX2: the same loop shape, the range's last vector read by masked loads (vmaskmovpd never
+  // faults on the lanes it skips and zeroes them: u·0 = 0 is never above cos 2h = 0).
+  for (std::size_t r = 0; r < range_count; ++r) {
+    const std::size_t end = ranges[r].end;
+    auto test = [&](std::size_t j) {
+      sums.test(j, load(src.x + j), load(src.y + j), load(src.z + j), load(src.cos_support + j));
+    };
+    std::size_t j = ranges[r].begin;
+    for (; j + 4 * lanes <= end; j += 4 * lanes) {  // four vectors per flush test
+      test(j);
+      test(j + lanes);
+      test(j + 2 * lanes);
+      test(j + 3 * lanes);
+      sums.flush_if_full(src);
+    }
+    for (; j < end; j += lanes) {
+      const auto live = reinterpret_cast<__m256i>(Mask{0, 1, 2, 3} < static_cast<long long>(end - j));
+      auto masked = [&](const double* p) { return reinterpret_cast<Vec>(_mm256_maskload_pd(p + j, live)); };
+      sums.test(j, masked(src.x), masked(src.y), masked(src.z), masked(src.cos_support));
       sums.flush_if_full(src);
     }
   }
@@ -441,7 +528,7 @@ void accumulate(const Sources& src, const SlotRange* ranges, std::size_t range_c
   a.finish(src, out);
 }
 
-#if KINSPH_PAIR_LANES == 8
+#if KINSPH_PAIR_LANES >= 4
 template <class Shape, bool Gradient>
 void accumulate_group(const Sources& src, const SlotRange* ranges, std::size_t range_count, const double* u,
                       Sums* out) noexcept {
@@ -454,13 +541,12 @@ void accumulate_group(const Sources& src, const SlotRange* ranges, std::size_t r
 
 template <class Shape>
 constexpr ShapeFunctions shape_functions() {
-#if KINSPH_PAIR_LANES == 8
+#if KINSPH_PAIR_LANES >= 4
   return {&accumulate<Shape, false>, &accumulate<Shape, true>, &accumulate_group<Shape, false>,
           &accumulate_group<Shape, true>};
 #else
-  // The group path needs AVX-512's register compress and mask registers. (With 2 or 4 lanes
-  // pass 2 dominates anyway: an earlier form that shared pass 1 between two queries measured
-  // 11–13 % slower on SSE2, N = 10³ and 10⁴.) These sets take every query alone.
+  // SSE2 takes every query alone: with 2 lanes pass 2 dominates (an earlier form that shared
+  // pass 1 between two queries measured 11–13 % slower on SSE2, N = 10³ and 10⁴).
   return {&accumulate<Shape, false>, &accumulate<Shape, true>, nullptr, nullptr};
 #endif
 }
