@@ -72,12 +72,22 @@ inline double horizontal_sum(Vec v) noexcept {
 /// so the square root runs beside Estrin's tree (depth 5) and joins at the last multiply-add.
 [[gnu::always_inline]] inline Vec angle_over_width(Vec c, Vec c2, Vec c2_sq, Vec inv_scale) noexcept {
   constexpr const double* a = fast_math_detail::chord_sq_angle_poly.c;  // a[k]: coefficient of (c²)^k
-  const Vec x = c2, x2 = c2_sq, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
+  const Vec x = c2, x2 = c2_sq;
+#if KINSPH_PAIR_LANES == 4
+  // AVX2 (16 vector registers): Horner in x² over the pairs a_2k + a_2k+1·x, 19 FMA on a chain
+  // 10 deep. Estrin's tree (below) holds ten partial sums live and made GCC spill the
+  // accumulators on every iteration; out-of-order execution overlaps the longer chain with the
+  // next pairs' instead.
+  Vec g = a[18] + a[19] * x;
+  for (int k = 8; k >= 0; --k) g = (a[2 * k] + a[2 * k + 1] * x) + g * x2;
+#else
+  const Vec x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
   Vec e[10];
   for (int k = 0; k < 10; ++k) e[k] = a[2 * k] + a[2 * k + 1] * x;
   const Vec f0 = e[0] + e[1] * x2, f1 = e[2] + e[3] * x2, f2 = e[4] + e[5] * x2, f3 = e[6] + e[7] * x2,
             f4 = e[8] + e[9] * x2;
   const Vec g = ((f0 + f1 * x4) + (f2 + f3 * x4) * x8) + f4 * x16;
+#endif
   const Vec ci = c * inv_scale;
   return ci + (ci * x) * g;
 }
