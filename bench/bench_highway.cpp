@@ -292,6 +292,9 @@ void BM_cusp_single_query(benchmark::State& st) {
   st.counters["pair_evals_per_cpu_second"] = total / cpu;
   st.counters["pair_evals_per_second"] = benchmark::Counter(total, benchmark::Counter::kIsRate);
   st.counters["pairs_per_query"] = pairs / static_cast<double>(n);
+  double candidates = 0.0;  // support tests in pass 1, for the operation count per pair
+  for (const SlotRange& r : c.ranges) candidates += static_cast<double>(r.end - r.begin);
+  st.counters["candidates_per_pair"] = candidates / pairs;
   st.SetLabel(std::string(set) + (highway ? std::string("/highway-") + hwy::TargetName(target) + (store_form ? "/compress-store" : "/compress-register")
                                            : "/hand-written"));
   hwy::SetSupportedTargetsForTest(0);  // back to the CPU's own targets

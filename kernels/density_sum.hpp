@@ -197,7 +197,7 @@ std::uint64_t DensityEstimator::run_at_particles(const Search& search, ParticleS
   };
   // Queries go in fixed groups of pair_sums::group_size consecutive indices — store neighbours,
   // so after a search's build mostly of one or two cells — that share one pass 1 and one gather
-  // (pair_sums.hpp, AVX-512). The grouping depends on the index alone, never on the thread.
+  // (pair_sums.hpp; AVX-512 and AVX2). The grouping depends on the index alone, never on the thread.
   // Dynamic chunks: neighbour counts vary a lot across a nematic state. Integer pair counts make
   // the only cross-thread reduction order-independent.
   constexpr auto group = static_cast<std::ptrdiff_t>(pair_sums::group_size);

@@ -18,7 +18,8 @@
 // The self pair and coincident pairs (c = 0) add K(0) to ψ and nothing to ∇ψ (§5.1).
 //
 // These functions are compiled for three instruction sets (x86-64 baseline SSE2, AVX2+FMA,
-// AVX-512) and the best one for the running CPU is picked once at run time, so the default
+// AVX-512) and the best one for the running CPU is picked once at run time (KINSPH_ISA caps the
+// choice: kernels/instruction_set_cap.hpp), so the default
 // (non -march=native) build is fast too. Within one binary on one CPU the summation order is fixed:
 // results do not depend on the thread count.
 #include <cstddef>
@@ -56,7 +57,7 @@ using SlotRange = kinsph::SlotRange;
 using RangeFunction = void (*)(const Sources& sources, const SlotRange* ranges, std::size_t range_count, double ux,
                                double uy, double uz, Sums& out) noexcept;
 
-/// Queries that share one pass over their candidates, on the sets that group them (AVX-512).
+/// Queries that share one pass over their candidates, on the sets that group them (AVX-512, AVX2).
 inline constexpr std::size_t group_size = 8;
 
 /// The sums of `group_size` queries (coordinates u[3q], u[3q + 1], u[3q + 2] for query q) over

@@ -10,22 +10,25 @@
 //
 // Per candidate (pass 1): 4 loads, u·u_j (AVX2, AVX-512: 1 mul, 2 FMA, in two different orders;
 // SSE2: 3 mul, 2 add — search/pair_predicate.hpp), |·| and a compare against cos(2h_j) — the
-// mask — then a branch-free compaction of the kept slots (AVX-512: one register compress per 8,
-// masked loads for a range's last vector, four vectors per loop test; and the particle sums
-// take queries in groups of pair_sums::group_size store neighbours, so the 4 loads of a
-// candidate serve the whole group's support tests, and one compress keeps the union of the
-// group's pairs, each slot tagged with the queries it belongs to).
+// mask — then a branch-free compaction of the kept slots (AVX-512: one register compress per 8;
+// AVX2: one vpermd per 4 through a 16-entry permutation table; both: masked loads for a range's
+// last vector, four vectors per loop test; and the particle sums take queries in groups of
+// pair_sums::group_size store neighbours, so the 4 loads of a candidate serve the whole group's
+// support tests, and one compaction keeps the union of the group's pairs, each slot tagged with
+// the queries it belongs to).
 // Per kept pair (pass 2, full vectors; on the group path over the group's union, the other
 // queries' lanes weighted 0): 5 gathered loads ({1/h_j, w_j} side by side; on the group path
 // once per group, not per query), u·u_j again for the sign fold (3 FMA, 2 bit ops),
 // chord (3 FMA + 3 FMA); cusp/spline: θ/h from c and c² (the degree-19 polynomial of
-// fast_math.hpp in c² by Estrin, ≈ 24 FMA/mul on a chain 5 deep, beside √c²), sin θ =
+// fast_math.hpp in c², AVX-512 and SSE2 by Estrin, ≈ 24 FMA/mul on a chain 5 deep; AVX2 by Horner
+// in c⁴, 19 FMA on a chain 10 deep, for its 16 registers; beside √c²), sin θ =
 // √(c² − c⁴/4) and one division for w_j/(h_j sin θ), the shape (≈ 5 FMA, spline 2 blends),
 // then 5 accumulations. Wendland: no polynomial, no second sqrt, no division.
 // The kept pairs of all of a query's ranges share one buffer, so pass 2 runs on full vectors.
 // Checked in the assembly (objdump -dr of pair_sums.cpp.o, GCC 12 -O3): the kept-pair loop
 // (inlined at each of its call sites) issues 2 vsqrtpd zmm and one vdivpd zmm per 8 pairs, keeps
 // its accumulators in registers; the function calls nothing (no libm, no memset).
+// bench/kept_loop_ops.py counts that loop's vector arithmetic per set (docs/benchmarks.md).
 
 #ifndef KINSPH_PAIR_LANES
 #error "define KINSPH_PAIR_LANES before including kernels/pair_sums_body.hpp"
@@ -361,8 +364,8 @@ struct QuerySums {
 };
 
 #if KINSPH_PAIR_LANES >= 4
-/// A group of queries' side of the sums when they share pass 1 (AVX-512, AVX2): one kept buffer holds
-/// the union of their pairs, each slot tagged with the queries that keep it, and is gathered
+/// A group of queries' side of the sums when they share pass 1 (AVX-512, AVX2): one kept buffer
+/// holds the union of their pairs, each slot tagged with the queries that keep it, and is gathered
 /// once; pass 2 then runs over it once per query with the other queries' lanes weighted 0.
 /// Store neighbours' supports overlap, but not wholly: the union of 8 holds 1.31–1.36× their
 /// own pairs (Watson κ = 50, N = 10³–10⁵; of 2: 1.10×), so pass 2 evaluates that many more lanes.
