@@ -3,8 +3,9 @@
 
     python3 bench/kept_loop_ops.py build/CMakeFiles/kinsph_kernels.dir/kernels/pair_sums.cpp.o
 
-For each instruction set and kernel, the fused density + gradient single-query function
-(`accumulate<Shape, true>`) is disassembled (objdump -d), its kept-pair loop found as the innermost
+For each instruction set and kernel, the fused density + gradient functions, single query
+(`accumulate<Shape, true>`) and group (`accumulate_group<Shape, true>`, where the set has one), are
+disassembled (objdump -d), its kept-pair loop found as the innermost
 backward jump that encloses the vector division (Wendland: the square root), and the
 instructions in it counted: FMA, multiply, add/subtract, square root and division on packed
 doubles, then spills (loads/stores on the stack) and all instructions. One pass of the loop
@@ -61,12 +62,12 @@ def kept_loop(code, marker):
 
 def main(obj):
     funcs = functions(obj)
-    print("| set | kernel | FMA | mul | add/sub | sqrt | div | vector arithmetic per vector = lane ops per pair | "
+    print("| set | kernel | path | FMA | mul | add/sub | sqrt | div | vector arithmetic per vector = lane ops per pair | "
           "stack loads/stores | instructions in the loop |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for ns, (set_name, reg) in SETS.items():
-        for shape in SHAPES:
-            key = next((k for k in funcs if f"{ns}::accumulate<kinsph::pair_sums::{ns}::{shape}, true>" in k), None)
+        for shape, path in [(s, p) for s in SHAPES for p in ("accumulate", "accumulate_group")]:
+            key = next((k for k in funcs if f"{ns}::{path}<kinsph::pair_sums::{ns}::{shape}, true>" in k), None)
             if key is None:
                 continue
             marker = r"^v?sqrtpd" if shape == "WendlandShape" else r"^v?divpd"
@@ -74,7 +75,7 @@ def main(obj):
             counts = {c: sum(1 for _, op, args in loop if rx.match(op) and reg in args) for c, rx in CLASSES.items()}
             spills = sum(1 for _, op, args in loop if "(%rsp" in args)
             total = sum(counts.values())
-            print(f"| {set_name} | {shape[:-5].lower()} | {counts['fma']} | {counts['mul']} | {counts['add']} | "
+            print(f"| {set_name} | {shape[:-5].lower()} | {'group' if path.endswith('group') else 'single'} | {counts['fma']} | {counts['mul']} | {counts['add']} | "
                   f"{counts['sqrt']} | {counts['div']} | {total} | {spills} | {len(loop)} |")
 
 

@@ -20,6 +20,10 @@ jobs=${JOBS:-2}
 mkdir -p "$results" "$figures"
 
 benches=${BENCHES:-$(cd "$root/bench" && ls bench_*.cpp | sed 's/\.cpp$//' | tr '\n' ' ')}
+# bench_highway exists only where Google Highway (libhwy-dev) is installed (bench/CMakeLists.txt).
+if [[ -z ${BENCHES:-} && ! -f /usr/include/hwy/highway.h ]]; then
+  benches=${benches/bench_highway /}
+fi
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DKINSPH_BUILD_BENCH=ON -DKINSPH_BUILD_TOOLS=OFF \
       -DKINSPH_BUILD_TESTS=OFF > "$results/cmake.log"
