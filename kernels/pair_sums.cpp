@@ -68,11 +68,18 @@ const RangeFunctions* find_range_functions(std::string_view name) noexcept {
   return nullptr;
 }
 
+// This architecture's sets, best first; the last (the baseline) runs on every CPU.
+constexpr const char* set_names[] = {"avx512", "avx2", "sse2"};
+
+#else
+#error "kernels/pair_sums.cpp: only x86-64 with GCC is provided for now"
+#endif
+
+// The choice among set_names, for every architecture.
 const RangeFunctions& capped_range_functions(const char* cap) {
-  static constexpr const char* sets[] = {"avx512", "avx2", "sse2"};
-  bool runs[std::size(sets)];
-  for (std::size_t k = 0; k < std::size(sets); ++k) runs[k] = find_range_functions(sets[k]) != nullptr;
-  return *find_range_functions(sets[capped_set(sets, runs, cap)]);
+  bool runs[std::size(set_names)];
+  for (std::size_t k = 0; k < std::size(set_names); ++k) runs[k] = find_range_functions(set_names[k]) != nullptr;
+  return *find_range_functions(set_names[capped_set(set_names, runs, cap)]);
 }
 
 const RangeFunctions& best_range_functions() {
@@ -80,9 +87,5 @@ const RangeFunctions& best_range_functions() {
   static const RangeFunctions* f = &capped_range_functions(std::getenv(instruction_set_variable));
   return *f;
 }
-
-#else
-#error "kernels/pair_sums.cpp: only x86-64 with GCC is provided for now"
-#endif
 
 }  // namespace kinsph::pair_sums

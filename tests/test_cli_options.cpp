@@ -46,6 +46,20 @@ TEST_CASE("an option that does not apply is an error naming it and why") {
   }
 }
 
+// The environment's cap on the pair sums' instruction set (kernels/instruction_set_cap.hpp) is
+// checked like an option: a value that names no set stops the run with one line.
+TEST_CASE("KINSPH_ISA naming no instruction set is an error naming the variable and the allowed sets") {
+  REQUIRE(setenv("KINSPH_ISA", "avx3", 1) == 0);
+  const auto r = run("run --t-end 0.01 --quiet");
+  unsetenv("KINSPH_ISA");
+  INFO(r.status << ": " << r.err);
+  CHECK(r.status == 2);
+  CHECK(count_lines(r.err) == 1);
+  CHECK(r.err.find("KINSPH_ISA = avx3") != std::string::npos);
+  CHECK(r.err.find("allowed") != std::string::npos);
+  CHECK(r.err.find("the instruction sets this CPU runs") != std::string::npos);
+}
+
 TEST_CASE("the summary records the parameters used, with the method's own defaults") {
   const std::string json = kScratch + "/bd.json";
   REQUIRE(run("run --method bd --N 2000 --t-end 0.01 --quiet --summary " + json).status == 0);

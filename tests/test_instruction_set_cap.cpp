@@ -36,22 +36,23 @@ std::string refusal(std::span<const bool> runs, const char* cap) {
 // First in this file (doctest runs a file's cases in order), before anything has used the sums:
 // the choice is made once per process, at the first use.
 TEST_CASE("the variable caps the set that the estimator runs") {
-  REQUIRE(setenv("KINSPH_ISA", "sse2", 1) == 0);
-  CHECK(std::string(pair_sums::best_range_functions().instruction_set) == "sse2");
+  const std::string baseline = pair_sums::baseline_range_functions().instruction_set;  // "sse2" on x86-64
+  REQUIRE(setenv("KINSPH_ISA", baseline.c_str(), 1) == 0);
+  CHECK(std::string(pair_sums::best_range_functions().instruction_set) == baseline);
   DensityEstimator est(KernelKind::cusp);
-  CHECK(std::string(est.instruction_set()) == "sse2");
+  CHECK(std::string(est.instruction_set()) == baseline);
   if (pair_sums::find_range_functions("avx2") != nullptr) {
     est.use_instruction_set("avx2");  // an explicit choice is not capped
     CHECK(std::string(est.instruction_set()) == "avx2");
   }
   est.use_baseline_instructions(false);  // back to the automatic, capped choice
-  CHECK(std::string(est.instruction_set()) == "sse2");
+  CHECK(std::string(est.instruction_set()) == baseline);
 }
 
 TEST_CASE("a cap the CPU runs selects that set") {
-  for (const char* name : sets) {
+  for (const char* name : {"sse2", "avx2", "avx512", "neon"}) {
     if (pair_sums::find_range_functions(name) == nullptr) {
-      MESSAGE("this CPU does not run " << name << ": its refusal is tested below");
+      MESSAGE("this build or CPU does not run " << name << ": refused");
       CHECK_THROWS_AS(pair_sums::capped_range_functions(name), InvalidArgument);
       continue;
     }
@@ -75,5 +76,5 @@ TEST_CASE("a name that is no set, or a set the CPU lacks, is refused with the al
   CHECK(refusal(all_run, "AVX2") == "sse2, avx2, avx512 (the instruction sets this CPU runs)");
   CHECK(refusal(no_avx512, "avx512") == "sse2, avx2 (the instruction sets this CPU runs)");
   CHECK(refusal(baseline_only, "avx2") == "sse2 (the instruction sets this CPU runs)");
-  CHECK_THROWS_AS(pair_sums::capped_range_functions("neon"), InvalidArgument);
+  CHECK_THROWS_AS(pair_sums::capped_range_functions("avx3"), InvalidArgument);
 }
