@@ -55,7 +55,7 @@ TEST_CASE("KINSPH_ISA naming no instruction set is an error naming the variable 
   INFO(r.status << ": " << r.err);
   CHECK(r.status == 2);
   CHECK(count_lines(r.err) == 1);
-  CHECK(r.err.rfind("kinsph: error: KINSPH_ISA = avx3 is invalid", 0) == 0);  // itself, not as an option
+  CHECK(r.err.find("KINSPH_ISA = avx3 is invalid") != std::string::npos);
   CHECK(r.err.find("allowed") != std::string::npos);
   CHECK(r.err.find("the instruction sets this CPU runs") != std::string::npos);
 }

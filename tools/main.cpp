@@ -9,7 +9,6 @@
 
 #include "kinsph/core/errors.hpp"
 #include "kinsph/core/initial_states.hpp"
-#include "kinsph/kernels/pair_sums.hpp"
 #include "kinsph/solvers/sph/sph_options.hpp"
 #include "kinsph/version.hpp"
 #include "tools/commands.hpp"
@@ -84,10 +83,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
-    // KINSPH_ISA caps the pair sums' instruction set and is read at their first use: checked here,
-    // before any command, so that a bad value is reported as itself, not as an option of the
-    // solver that happened to use the sums first.
-    kinsph::pair_sums::best_range_functions();
     if (std::strcmp(cmd, "run") == 0) return kinsph::cli::run_command(argc, argv);
     if (std::strcmp(cmd, "exact") == 0) return kinsph::cli::exact_command(argc, argv);
     if (std::strcmp(cmd, "compare") == 0) return kinsph::cli::compare_command(argc, argv);
