@@ -69,7 +69,8 @@ class DensityEstimator {
                                         std::span<Eigen::Vector3d> gradient) const;
 
   /// Run the x86-64 baseline (SSE2) sums instead of the best the CPU offers (for comparisons).
-  void use_baseline_instructions(bool on) noexcept;
+  /// (Off: the set best_range_functions() chooses, under the cap of KINSPH_ISA.)
+  void use_baseline_instructions(bool on);
   /// Run the sums of one instruction set: "sse2", "avx2" or "avx512"; InvalidArgument if this
   /// CPU does not run it.
   void use_instruction_set(std::string_view name);
@@ -196,7 +197,7 @@ std::uint64_t DensityEstimator::run_at_particles(const Search& search, ParticleS
   };
   // Queries go in fixed groups of pair_sums::group_size consecutive indices — store neighbours,
   // so after a search's build mostly of one or two cells — that share one pass 1 and one gather
-  // (pair_sums.hpp, AVX-512). The grouping depends on the index alone, never on the thread.
+  // (pair_sums.hpp; AVX-512 and AVX2). The grouping depends on the index alone, never on the thread.
   // Dynamic chunks: neighbour counts vary a lot across a nematic state. Integer pair counts make
   // the only cross-thread reduction order-independent.
   constexpr auto group = static_cast<std::ptrdiff_t>(pair_sums::group_size);

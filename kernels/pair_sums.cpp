@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <iterator>
 
 #include "kinsph/kernels/fast_math.hpp"
+#include "kinsph/kernels/instruction_set_cap.hpp"
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #include <immintrin.h>
@@ -65,17 +68,24 @@ const RangeFunctions* find_range_functions(std::string_view name) noexcept {
   return nullptr;
 }
 
-const RangeFunctions& best_range_functions() noexcept {
-  static const RangeFunctions* f = [] {
-    for (const char* name : {"avx512", "avx2"})
-      if (const RangeFunctions* g = find_range_functions(name)) return g;
-    return &baseline_range_functions();
-  }();
-  return *f;
-}
+// This architecture's sets, best first; the last (the baseline) runs on every CPU.
+constexpr const char* set_names[] = {"avx512", "avx2", "sse2"};
 
 #else
 #error "kernels/pair_sums.cpp: only x86-64 with GCC is provided for now"
 #endif
+
+// The choice among set_names, for every architecture.
+const RangeFunctions& capped_range_functions(const char* cap) {
+  bool runs[std::size(set_names)];
+  for (std::size_t k = 0; k < std::size(set_names); ++k) runs[k] = find_range_functions(set_names[k]) != nullptr;
+  return *find_range_functions(set_names[capped_set(set_names, runs, cap)]);
+}
+
+const RangeFunctions& best_range_functions() {
+  // Chosen once; an initialisation that throws is retried (and throws again) at the next use.
+  static const RangeFunctions* f = &capped_range_functions(std::getenv(instruction_set_variable));
+  return *f;
+}
 
 }  // namespace kinsph::pair_sums

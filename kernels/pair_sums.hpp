@@ -18,7 +18,8 @@
 // The self pair and coincident pairs (c = 0) add K(0) to ψ and nothing to ∇ψ (§5.1).
 //
 // These functions are compiled for three instruction sets (x86-64 baseline SSE2, AVX2+FMA,
-// AVX-512) and the best one for the running CPU is picked once at run time, so the default
+// AVX-512) and the best one for the running CPU is picked once at run time (KINSPH_ISA caps the
+// choice: kernels/instruction_set_cap.hpp), so the default
 // (non -march=native) build is fast too. Within one binary on one CPU the summation order is fixed:
 // results do not depend on the thread count.
 #include <cstddef>
@@ -56,7 +57,7 @@ using SlotRange = kinsph::SlotRange;
 using RangeFunction = void (*)(const Sources& sources, const SlotRange* ranges, std::size_t range_count, double ux,
                                double uy, double uz, Sums& out) noexcept;
 
-/// Queries that share one pass over their candidates, on the sets that group them (AVX-512).
+/// Queries that share one pass over their candidates, on the sets that group them (AVX-512, AVX2).
 inline constexpr std::size_t group_size = 8;
 
 /// The sums of `group_size` queries (coordinates u[3q], u[3q + 1], u[3q + 2] for query q) over
@@ -79,8 +80,12 @@ struct RangeFunctions {
   const char* instruction_set;
 };
 
-/// The fastest set this CPU runs (AVX-512, else AVX2+FMA, else the x86-64 baseline), chosen once.
-const RangeFunctions& best_range_functions() noexcept;
+/// The fastest set this CPU runs (AVX-512, else AVX2+FMA, else the x86-64 baseline) that is not
+/// above the cap of the environment variable KINSPH_ISA (kernels/instruction_set_cap.hpp),
+/// chosen once; InvalidArgument if KINSPH_ISA names no set or one this CPU lacks.
+const RangeFunctions& best_range_functions();
+/// The same choice under the cap `cap` (a set's name; null or empty: none), not cached.
+const RangeFunctions& capped_range_functions(const char* cap);
 /// The x86-64 baseline (SSE2, 2 doubles per vector) set, whatever the CPU.
 const RangeFunctions& baseline_range_functions() noexcept;
 /// The set named "sse2", "avx2" or "avx512" if this CPU runs it, else nullptr.
