@@ -6,6 +6,7 @@
 #include <string>
 
 #include "kinsph/core/errors.hpp"
+#include "kinsph/kernels/pair_sums.hpp"
 #include "tools/command_line.hpp"
 #include "tools/commands.hpp"
 
@@ -18,6 +19,9 @@ int main(int argc, char** argv) {
   try {
     auto line = parse_command_line(argc, argv);
     if (!line) return 0;  // the help or the version, printed
+    // KINSPH_ISA (the pair sums' instruction-set cap) is read here, before any command, so a bad
+    // value is refused as itself — not as an error of whichever option built the first solver.
+    kinsph::pair_sums::best_range_functions();
     return commands.at(line->command)(line->options);
   } catch (const UsageError& e) {
     std::cerr << "kinsph: error: " << e.message << '\n';
