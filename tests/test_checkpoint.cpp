@@ -240,6 +240,7 @@ TEST_CASE("an SPH restart continues bitwise for every integrator") {
                        Case{IntegratorKind::heun, PilotWidths::previous, WidthMode::adaptive},
                        Case{IntegratorKind::rk4, PilotWidths::fixed, WidthMode::fixed},
                        Case{IntegratorKind::rk4, PilotWidths::lagged, WidthMode::adaptive},  // ψ travels too
+                       Case{IntegratorKind::heun, PilotWidths::bingham, WidthMode::adaptive},
                        Case{IntegratorKind::adaptive, PilotWidths::fixed, WidthMode::adaptive}}) {
     CAPTURE(to_string(c.integrator));
     SphOptions o = small_options(c.integrator, c.pilot);

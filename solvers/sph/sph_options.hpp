@@ -17,14 +17,18 @@ enum class WidthMode { adaptive, fixed };
 enum class MeanFieldSource { kernel_moments, particle_moments };
 /// Pilot density of the adaptive rule (see SphSolver::evaluate_rates): a pass at the uniform H
 /// (`fixed`) or at the previous widths (`previous`), both at the current positions, or no pass
-/// at all — the density of the previous evaluation (`lagged`).
-enum class PilotWidths { fixed, previous, lagged };
+/// at all — the density of the previous evaluation (`lagged`), or √(ψ_B ψ_iso) of the Bingham ψ_B
+/// with the particles' second moment (`bingham`, solvers/sph/moment_pilot.hpp: no pass, no lag,
+/// widths ∝ ψ^(−1/4)).
+enum class PilotWidths { fixed, previous, lagged, bingham };
 
 inline constexpr NameTable<WidthMode, 2> width_names{"width", {{{WidthMode::adaptive, "adaptive"}, {WidthMode::fixed, "fixed"}}}};
 inline constexpr NameTable<MeanFieldSource, 2> mean_field_names{
     "mean-field", {{{MeanFieldSource::kernel_moments, "kernel"}, {MeanFieldSource::particle_moments, "particles"}}}};
-inline constexpr NameTable<PilotWidths, 3> pilot_names{
-    "pilot", {{{PilotWidths::previous, "previous"}, {PilotWidths::fixed, "fixed"}, {PilotWidths::lagged, "lagged"}}}};
+inline constexpr NameTable<PilotWidths, 4> pilot_names{
+    "pilot",
+    {{{PilotWidths::previous, "previous"}, {PilotWidths::fixed, "fixed"}, {PilotWidths::lagged, "lagged"},
+      {PilotWidths::bingham, "bingham"}}}};
 
 WidthMode parse_width_mode(std::string_view name);          // InvalidArgument("width")
 const char* to_string(WidthMode mode);

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "kinsph/solvers/sph/moment_pilot.hpp"
 #include "kinsph/solvers/sph/stable_step.hpp"
 #include "kinsph/core/errors.hpp"
 #include "kinsph/core/initial_states.hpp"
@@ -50,14 +51,19 @@ SphSolver::SphSolver(DoiModel model, SphOptions options)
   if (width_rule_) {
     // Start from the widths the dynamics will use, so that moments observed at t = 0 are the
     // same estimate as at every later time (not the uniform-H one).
-    std::visit(
-        [&](auto& search) {
-          search.build(store_);
-          estimator_.prepare(store_);
-          estimator_.density(search, store_);
-          apply_adaptive_widths(*width_rule_, store_);
-        },
-        search_);
+    if (options_.pilot == PilotWidths::bingham) {
+      bingham_pilot_density(particle_second_moment(store_), store_, store_.psi);
+      apply_adaptive_widths(*width_rule_, store_);
+    } else {
+      std::visit(
+          [&](auto& search) {
+            search.build(store_);
+            estimator_.prepare(store_);
+            estimator_.density(search, store_);
+            apply_adaptive_widths(*width_rule_, store_);
+          },
+          search_);
+    }
   }
 
   const int stages = stages_of(options_.integrator);
@@ -89,7 +95,11 @@ void SphSolver::evaluate_rates(double t) {
           // `lagged`: no pilot pass — the widths come from the density of the previous
           // evaluation (at the positions of then, one stage or step ago), which halves the pair
           // evaluations of a step. Same first-order lag as `previous`, a step's motion further.
-          if (options_.pilot != PilotWidths::lagged) {
+          // `bingham`: the Bingham density with the particles' second moment, a smooth function
+          // of the positions (no pass, no lag; solvers/sph/moment_pilot.hpp says why).
+          if (options_.pilot == PilotWidths::bingham) {
+            bingham_pilot_density(particle_second_moment(store_), store_, store_.psi);
+          } else if (options_.pilot != PilotWidths::lagged) {
             if (options_.pilot == PilotWidths::fixed) store_.set_uniform_width(options_.H);
             search.build(store_);
             estimator_.prepare(store_);
