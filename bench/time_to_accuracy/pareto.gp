@@ -1,6 +1,7 @@
 # Error vs cost of every run (faint points) and each method's Pareto front (lines), log-log.
 # gnuplot -e "runs='runs_shear.csv'; front='pareto_shear.csv'; out='pareto_shear.png'; name='shear U = 4, Pe = 1'" pareto.gp
-# CSV columns: method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status,pilot
+# CSV columns: method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status,pilot,kernel,width
+# (sph-rx: an (N, 2N) pair's Richardson extrapolation, cost both runs; spectral: N holds L)
 set datafile separator ','
 set terminal pngcairo size 900,620 font ',11'
 set output out
@@ -16,8 +17,12 @@ set grid
 set arrow 1 from graph 0, first 1e-2 to graph 1, first 1e-2 nohead dashtype 2 linecolor rgb 'gray40'
 set arrow 2 from graph 0, first 3e-3 to graph 1, first 3e-3 nohead dashtype 2 linecolor rgb 'gray40'
 set arrow 3 from graph 0, first 1e-3 to graph 1, first 1e-3 nohead dashtype 2 linecolor rgb 'gray40'
+set arrow 4 from graph 0, first 3e-4 to graph 1, first 3e-4 nohead dashtype 2 linecolor rgb 'gray40'
 sel(m, v) = (strcol(1) eq m && strcol(11) eq 'ok') ? v : NaN
 plot runs  using (sel('sph', $8)):10 skip 1 with points pt 7 ps 0.6 lc rgb '#9ecae1' title 'SPH runs', \
      runs  using (sel('bd', $8)):10 skip 1 with points pt 5 ps 0.6 lc rgb '#fdae6b' title 'BD runs', \
      front using (sel('sph', $8)):10 skip 1 with linespoints pt 7 lw 2 lc rgb '#08519c' title 'SPH Pareto front', \
-     front using (sel('bd', $8)):10 skip 1 with linespoints pt 5 lw 2 lc rgb '#d94801' title 'BD Pareto front'
+     runs  using (sel('sph-rx', $8)):10 skip 1 with points pt 9 ps 0.8 lc rgb '#a1d99b' title 'SPH (N, 2N) extrapolated', \
+     front using (sel('bd', $8)):10 skip 1 with linespoints pt 5 lw 2 lc rgb '#d94801' title 'BD Pareto front', \
+     front using (sel('sph-rx', $8)):10 skip 1 with linespoints pt 9 lw 2 lc rgb '#006d2c' title 'SPH extrapolated front', \
+     runs  using (sel('spectral', $8)):10 skip 1 with linespoints pt 13 lw 1 lc rgb '#6a51a3' title 'spectral, coarse L (reference)'

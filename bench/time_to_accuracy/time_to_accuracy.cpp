@@ -1,7 +1,7 @@
-// Time to accuracy: SPH and Brownian dynamics scored against the spectral oracle over a grid of
-// their parameters, for the two cases of issue 7:
-//   elongation: U = 7.5, Pe = 2, isotropic start, t ∈ [0, 6];
-//   shear:      U = 4,   Pe = 1, isotropic start, t ∈ [0, 10].
+// Time to accuracy: SPH, Brownian dynamics and the spectral solver at coarse L scored against the
+// spectral oracle over a grid of their parameters, isotropic start:
+//   elongation: U = 7.5, Pe = 2, t ∈ [0, 6];        shear: U = 4, Pe = 1, t ∈ [0, 10];
+//   planar:     U = 6, κ = diag(0, −3, 3), t ≤ 6;    mixed: U = 3, κ = [[.5,1,0],[2,−1,0],[0,0,.5]], t ≤ 6.
 // error = RMS over the samples t = 0, 0.1, …, t_end of ‖⟨uu⟩ − ⟨uu⟩_oracle‖_F (one realisation,
 // no time averaging); cost = wall seconds of the whole run (construction included) with the
 // threads given, and the process CPU seconds beside it (robust against a loaded machine).
@@ -11,12 +11,12 @@
 // no other run of the method is both cheaper and more accurate) and prints, per case, the cheapest
 // run of each method that reaches each error level.
 //
-// Usage: time_to_accuracy [--case elongation|shear|all] [--out DIR] [--threads 2]
+// Usage: time_to_accuracy [--case elongation|shear|planar|mixed|all] [--out DIR] [--threads 2]
 //          [--sph-N 300,1000] [--sph-neighbours 30,60] [--sph-dt-fraction 0.5,0.2] [--sph-tol 1e-3,1e-4]
 //          [--sph-integrators euler,heun,rk4,adaptive]
 //          [--sph-init fibonacci,isotropic] [--sph-pilot previous,lagged,bingham] [--sph-width adaptive,fixed]
 //          [--sph-kernel cusp,spline,wendland] [--sph-richardson 2] [--sph-step initial|auto] [--bd-N 1000,10000] [--bd-dt 0.01,0.003]
-//          [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
+//          [--spectral-L 8,12,16] [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
 // H of an SPH run is chosen from its neighbour count: a particle sees ≈ 2 N H² real + ghost sources.
 // Fixed-step SPH runs take dt = fraction × SphSolver::stable_step() of the start; in the CSV an
 // adaptive run's dt column holds −tol.
@@ -150,6 +150,7 @@ struct Grid {
   std::vector<std::string> sph_integrators{"euler", "heun"}, sph_init{"fibonacci"}, sph_pilot{"previous"},
       sph_width{"adaptive"}, sph_kernel{"cusp"};
   std::vector<double> bd_N{1000, 10000, 100000}, bd_dt{0.01, 0.003};
+  std::vector<double> spectral_L;  // e.g. 6,8,12,16 (even)
   std::vector<double> levels{1e-2, 3e-3, 1e-3};
   // > 1: each SPH run is also run at this many times its N (same neighbour count and step
   // fraction) and the pair's Richardson extrapolation in 1/N is scored as method "sph-rx", its
@@ -244,6 +245,18 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
             }
            }
           }
+  // The reference row: the spectral solver at coarser L against the L = 32 oracle.
+  for (const double L : g.spectral_L) {
+    Run r;
+    r.method = "spectral";
+    r.N = static_cast<std::size_t>(L);  // the CSV's N column holds L for spectral runs
+    r.init = "isotropic";
+    SpectralOptions o;
+    o.L = static_cast<int>(L);
+    o.tol = 1e-10;
+    timed(r, [&] { return std::make_unique<SpectralSolver>(c.model, o); }, c.t_end, oracle);
+    runs.push_back(r);
+  }
   for (const double Nd : g.bd_N)
     for (const double dt : g.bd_dt) {
       Run r;
@@ -260,7 +273,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
 
   write_runs(out_dir + "/runs_" + c.name + ".csv", runs);
   std::vector<Run> fronts;
-  for (const char* m : {"sph", "sph-rx", "bd"})
+  for (const char* m : {"sph", "sph-rx", "bd", "spectral"})
     for (const auto& r : pareto_front(runs, m)) fronts.push_back(r);
   write_runs(out_dir + "/pareto_" + c.name + ".csv", fronts);
 
@@ -271,6 +284,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
     const Run* best[2] = {nullptr, nullptr};
     // SPH's column: the cheaper of a plain run and an extrapolated pair (sph-rx) at this level.
     for (const auto& r : fronts) {
+      if (r.method == "spectral") continue;  // its own lines below the table
       const int m = r.method == "bd" ? 1 : 0;
       if (r.error <= level && (best[m] == nullptr || r.wall < best[m]->wall)) best[m] = &r;
     }
@@ -294,6 +308,21 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
     if (best[0] && best[1]) std::snprintf(ratio, sizeof ratio, "%.3g", best[1]->wall / best[0]->wall);
     std::printf("| | %.0e | %s | %s | %s | %s | %s |\n", level, cell[0][0], cell[0][1], cell[1][0], cell[1][1], ratio);
   }
+  // The slope of log error against log wall seconds along each front (least squares): BD's
+  // statistical error gives −½; a deterministic scheme of order p in h at cost ∝ h^(−q) gives −p/q.
+  for (const char* m : {"sph", "sph-rx", "bd"}) {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (const auto& r : fronts)
+      if (r.method == m) {
+        const double x = std::log(r.wall), y = std::log(r.error);
+        n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+      }
+    if (n >= 2)
+      std::printf("front slope %s: %.2f (%g points)\n", m, (n * sxy - sx * sy) / (n * sxx - sx * sx), n);
+  }
+  for (const auto& r : runs)
+    if (r.method == "spectral")
+      std::printf("reference: spectral L = %zu: error %.2e in %.3g s (cpu %.3g s)\n", r.N, r.error, r.wall, r.cpu);
   std::fflush(stdout);
 }
 
@@ -338,15 +367,21 @@ int main(int argc, char** argv) {
       }
       else if (a == "--bd-N") g.bd_N = numbers(v);
       else if (a == "--bd-dt") g.bd_dt = numbers(v);
+      else if (a == "--spectral-L") g.spectral_L = numbers(v);
       else if (a == "--levels") g.levels = numbers(v);
       else throw std::invalid_argument("unknown option " + a);
     }
-    if (which != "all" && which != "elongation" && which != "shear" && which != "custom")
-      throw std::invalid_argument("--case must be elongation, shear, custom (--U, --kappa, --t-end) or all");
+    if (which != "all" && which != "elongation" && which != "shear" && which != "planar" && which != "mixed" &&
+        which != "custom")
+      throw std::invalid_argument("--case must be elongation, shear, planar, mixed, custom (--U, --kappa, --t-end) or all");
     omp_set_num_threads(threads);
     std::filesystem::create_directories(out_dir);
+    // The issue's two cases, then planar elongation and a κ with both strain and rotation.
+    const Eigen::Matrix3d mixed = (Eigen::Matrix3d() << 0.5, 1, 0, 2, -1, 0, 0, 0, 0.5).finished();
     const Case cases[] = {{"elongation", DoiModel{7.5, Flow::elongation(2.0)}, 6.0},
-                          {"shear", DoiModel{4.0, Flow::shear(1.0)}, 10.0}};
+                          {"shear", DoiModel{4.0, Flow::shear(1.0)}, 10.0},
+                          {"planar", DoiModel{6.0, Flow::planar_elongation(3.0)}, 6.0},
+                          {"mixed", DoiModel{3.0, Flow(mixed)}, 6.0}};
     for (const auto& c : cases)
       if (which == "all" || which == c.name) run_case(c, g, out_dir);
     if (which == "custom") run_case(custom, g, out_dir);
