@@ -88,16 +88,21 @@ if [[ "${SKIP_TTA:-0}" != 1 ]]; then
   mkdir -p "$tta"
   OMP_WAIT_POLICY=${TTA_OMP_WAIT_POLICY:-passive} "$build/bench/time_to_accuracy/time_to_accuracy" \
     --out "$tta" --threads 2 \
-    ${TTA_GRID:---sph-N 300,1000,3000,10000 --sph-neighbours 100,300,1000 --sph-integrators euler,heun \
-      --sph-dt-fraction 0.5 --sph-init fibonacci --sph-pilot previous,lagged \
-      --bd-N 1000,10000,100000,1000000 --bd-dt 0.02,0.005} \
+    ${TTA_GRID:---case all --sph-N 500,1000,2000 --sph-neighbours 100 --sph-integrators heun \
+      --sph-dt-fraction 0.5 --sph-step auto --sph-init fibonacci --sph-richardson 2 \
+      --sph-configs wendland:fixed:lagged:100/200,wendland:adaptive:bingham:100 \
+      --bd-N 100000,1000000 --bd-dt 0.005 --spectral-L 8,12,16 --levels 1e-2,3e-3,1e-3,3e-4} \
     | tee "$tta/table.md"
-  for c in elongation shear; do
+  cases=("elongation:elongation U = 7.5, Pe = 2, t <= 6" "shear:shear U = 4, Pe = 1, t <= 10"
+         "planar:planar elongation U = 6, kappa = diag(0, -3, 3), t <= 6"
+         "mixed:mixed kappa = [[.5,1,0],[2,-1,0],[0,0,.5]], U = 3, t <= 6")
+  for entry in "${cases[@]}"; do
+    c=${entry%%:*}
+    [[ -f "$tta/runs_$c.csv" ]] || continue  # a TTA_GRID with one --case
     cp "$tta/runs_$c.csv" "$figures/pareto_runs_$c.csv"
     cp "$tta/pareto_$c.csv" "$figures/pareto_$c.csv"
+    (cd "$figures" && gnuplot -e "runs='pareto_runs_$c.csv'; front='pareto_$c.csv'; out='pareto_$c.png'; name='${entry#*:}'" \
+       "$root/bench/time_to_accuracy/pareto.gp")
   done
-  (cd "$figures" &&
-    gnuplot -e "runs='pareto_runs_elongation.csv'; front='pareto_elongation.csv'; out='pareto_elongation.png'; name='elongation U = 7.5, Pe = 2, t <= 6'" "$root/bench/time_to_accuracy/pareto.gp" &&
-    gnuplot -e "runs='pareto_runs_shear.csv'; front='pareto_shear.csv'; out='pareto_shear.png'; name='shear U = 4, Pe = 1, t <= 10'" "$root/bench/time_to_accuracy/pareto.gp")
 fi
 echo "results in $results; figures in $figures"

@@ -16,7 +16,7 @@
 //          [--sph-integrators euler,heun,rk4,adaptive]
 //          [--sph-init fibonacci,isotropic] [--sph-pilot previous,lagged,bingham] [--sph-width adaptive,fixed]
 //          [--sph-kernel cusp,spline,wendland] [--sph-richardson 2] [--sph-step initial|auto] [--bd-N 1000,10000] [--bd-dt 0.01,0.003]
-//          [--spectral-L 8,12,16] [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
+//          [--sph-configs wendland:fixed:lagged:100/200,wendland:adaptive:bingham (instead of the product)] [--spectral-L 8,12,16] [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
 // H of an SPH run is chosen from its neighbour count: a particle sees ≈ 2 N H² real + ghost sources.
 // Fixed-step SPH runs take dt = fraction × SphSolver::stable_step() of the start; in the CSV an
 // adaptive run's dt column holds −tol.
@@ -151,6 +151,7 @@ struct Grid {
       sph_width{"adaptive"}, sph_kernel{"cusp"};
   std::vector<double> bd_N{1000, 10000, 100000}, bd_dt{0.01, 0.003};
   std::vector<double> spectral_L;  // e.g. 6,8,12,16 (even)
+  std::vector<std::string> sph_configs;  // kernel:width:pilot triples, instead of the product
   std::vector<double> levels{1e-2, 3e-3, 1e-3};
   // > 1: each SPH run is also run at this many times its N (same neighbour count and step
   // fraction) and the pair's Richardson extrapolation in 1/N is scored as method "sph-rx", its
@@ -162,6 +163,39 @@ struct Grid {
   std::string sph_step = "initial";
 };
 
+// The SPH (kernel, width, pilot, neighbour counts) combinations: --sph-configs if given (each
+// kernel:width:pilot[:n1/n2/...], the counts defaulting to --sph-neighbours), else the product of
+// --sph-kernel, --sph-width and --sph-pilot at --sph-neighbours.
+struct SphConfig {
+  std::string kernel, width, pilot;
+  std::vector<double> neighbours;
+};
+
+std::vector<SphConfig> sph_configs(const Grid& g) {
+  std::vector<SphConfig> out;
+  if (!g.sph_configs.empty()) {
+    for (const auto& c : g.sph_configs) {
+      std::vector<std::string> parts;
+      std::stringstream ss(c);
+      for (std::string part; std::getline(ss, part, ':');) parts.push_back(part);
+      if (parts.size() != 3 && parts.size() != 4)
+        throw std::invalid_argument("--sph-configs: " + c + " is not kernel:width:pilot[:n1/n2/...]");
+      SphConfig k{parts[0], parts[1], parts[2], g.sph_neighbours};
+      if (parts.size() == 4) {
+        k.neighbours.clear();
+        std::stringstream counts(parts[3]);
+        for (std::string n; std::getline(counts, n, '/');) k.neighbours.push_back(std::stod(n));
+      }
+      out.push_back(k);
+    }
+    return out;
+  }
+  for (const auto& pilot : g.sph_pilot)
+    for (const auto& width : g.sph_width)
+      for (const auto& kernel : g.sph_kernel) out.push_back({kernel, width, pilot, g.sph_neighbours});
+  return out;
+}
+
 void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   std::fprintf(stderr, "%s: U = %g, t_end = %g\n", c.name.c_str(), c.model.U, c.t_end);
   SpectralOptions so;
@@ -171,13 +205,11 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
 
   std::vector<Run> runs;
   for (const double Nd : g.sph_N)
-    for (const double nb : g.sph_neighbours)
+    for (const auto& [kernel, width, pilot, neighbour_list] : sph_configs(g))
+    for (const double nb : neighbour_list)
       for (const auto& integrator : g.sph_integrators)
         for (const double knob : integrator == "adaptive" ? g.sph_tol : g.sph_dt_fraction)
-          for (const auto& init : g.sph_init)
-          for (const auto& pilot : g.sph_pilot)
-          for (const auto& width : g.sph_width)
-          for (const auto& kernel : g.sph_kernel) {
+          for (const auto& init : g.sph_init) {
            std::vector<Eigen::Matrix3d> coarse;
            Run coarse_run;
            for (const double n_run : {Nd, g.sph_richardson > 1 ? Nd * g.sph_richardson : 0.0}) {
@@ -368,6 +400,7 @@ int main(int argc, char** argv) {
       else if (a == "--bd-N") g.bd_N = numbers(v);
       else if (a == "--bd-dt") g.bd_dt = numbers(v);
       else if (a == "--spectral-L") g.spectral_L = numbers(v);
+      else if (a == "--sph-configs") g.sph_configs = split(v);
       else if (a == "--levels") g.levels = numbers(v);
       else throw std::invalid_argument("unknown option " + a);
     }
