@@ -20,7 +20,11 @@ void DensityEstimator::use_baseline_instructions(bool on) noexcept {
 
 void DensityEstimator::use_instruction_set(std::string_view name) {
   const pair_sums::RangeFunctions* f = pair_sums::find_range_functions(name);
+#if defined(__aarch64__)
+  if (f == nullptr) throw_invalid("instruction set", name, "neon");
+#else
   if (f == nullptr) throw_invalid("instruction set", name, "sse2, or avx2 / avx512 where the CPU has them");
+#endif
   functions_ = f;
 }
 

@@ -68,12 +68,13 @@ class DensityEstimator {
                                         std::span<const Eigen::Vector3d> points, std::span<double> out,
                                         std::span<Eigen::Vector3d> gradient) const;
 
-  /// Run the x86-64 baseline (SSE2) sums instead of the best the CPU offers (for comparisons).
+  /// Run the baseline sums (x86-64: SSE2; aarch64: NEON) instead of the best the CPU offers
+  /// (for comparisons).
   void use_baseline_instructions(bool on) noexcept;
-  /// Run the sums of one instruction set: "sse2", "avx2" or "avx512"; InvalidArgument if this
-  /// CPU does not run it.
+  /// Run the sums of one instruction set: "sse2", "avx2" or "avx512" on x86-64, "neon" on
+  /// aarch64; InvalidArgument if this CPU does not run it.
   void use_instruction_set(std::string_view name);
-  /// "sse2", "avx2" or "avx512": the range sums in use.
+  /// "sse2", "avx2", "avx512" or "neon": the range sums in use.
   const char* instruction_set() const noexcept { return functions_->instruction_set; }
 
  private:

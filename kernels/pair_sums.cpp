@@ -9,6 +9,9 @@
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #include <immintrin.h>
 #define KINSPH_PAIR_SUMS_X86 1
+#elif defined(__aarch64__) && defined(__GNUC__) && !defined(__clang__)
+#include <arm_neon.h>
+#define KINSPH_PAIR_SUMS_NEON 1
 #endif
 
 namespace kinsph::pair_sums {
@@ -74,8 +77,35 @@ const RangeFunctions& best_range_functions() noexcept {
   return *f;
 }
 
+#elif defined(KINSPH_PAIR_SUMS_NEON)
+
+// aarch64: Advanced SIMD (NEON) is part of the base architecture, so one set, 2 doubles per
+// vector, serves every Arm CPU and is the baseline as well as the best. Checked in the assembly
+// (aarch64-linux-gnu-objdump -d of pair_sums.cpp.o, GCC 12 -O3): the kept-pair loop issues fsqrt
+// v.2d (twice for cusp and spline gradients), fdiv v.2d and fmla/fmls v.2d, no libm call.
+namespace isa_neon {
+#define KINSPH_PAIR_LANES 2
+#include "kinsph/kernels/pair_sums_body.hpp"
+#undef KINSPH_PAIR_LANES
+}  // namespace isa_neon
+
+const RangeFunctions& baseline_range_functions() noexcept {
+  static const RangeFunctions f = [] {
+    RangeFunctions g = isa_neon::functions;
+    g.instruction_set = "neon";
+    return g;
+  }();
+  return f;
+}
+
+const RangeFunctions* find_range_functions(std::string_view name) noexcept {
+  return name == "neon" ? &baseline_range_functions() : nullptr;
+}
+
+const RangeFunctions& best_range_functions() noexcept { return baseline_range_functions(); }
+
 #else
-#error "kernels/pair_sums.cpp: only x86-64 with GCC is provided for now"
+#error "kernels/pair_sums.cpp: only x86-64 and aarch64 with GCC are provided for now"
 #endif
 
 }  // namespace kinsph::pair_sums

@@ -43,7 +43,9 @@ inline Vec load(const double* p) noexcept {
 }
 inline Vec select(Mask m, Vec a, Vec b) noexcept { return m ? a : b; }
 inline Vec vsqrt(Vec v) noexcept {
-#if KINSPH_PAIR_LANES == 8
+#if defined(__aarch64__)
+  return reinterpret_cast<Vec>(vsqrtq_f64(reinterpret_cast<float64x2_t>(v)));  // fsqrt v.2d
+#elif KINSPH_PAIR_LANES == 8
   // The merge form (all lanes on): the plain one trips GCC 12's maybe-uninitialized warning.
   const __m512d m = reinterpret_cast<__m512d>(v);
   return reinterpret_cast<Vec>(_mm512_mask_sqrt_pd(m, static_cast<__mmask8>(0xFF), m));
@@ -144,7 +146,10 @@ struct Accumulators {
 }
 #else
 [[gnu::always_inline]] inline void compact(Mask keep, std::size_t j, std::int64_t* idx, std::size_t& count) noexcept {
-#if KINSPH_PAIR_LANES == 4
+#if defined(__aarch64__)
+  // NEON has no movemask: the lanes of a mask are 0 or all ones, so bit 0 of each is the flag.
+  const unsigned bits = static_cast<unsigned>(keep[0] & 1) | static_cast<unsigned>(keep[1] & 1) << 1;
+#elif KINSPH_PAIR_LANES == 4
   const unsigned bits = static_cast<unsigned>(_mm256_movemask_pd(reinterpret_cast<__m256d>(keep)));
 #else
   const unsigned bits = static_cast<unsigned>(_mm_movemask_pd(reinterpret_cast<__m128d>(keep)));

@@ -1,5 +1,5 @@
 // The vectorised sums against independent paths: the scalar reference loop (libm atan2,
-// branches), the x86-64 baseline instruction set, 1 vs 2 threads, and a different search.
+// branches), the baseline instruction set, 1 vs 2 threads, and a different search.
 #include <doctest/doctest.h>
 #include <omp.h>
 
@@ -8,6 +8,7 @@
 #include <cstring>
 #include <numbers>
 #include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,17 @@ using namespace kinsph;
 namespace {
 
 constexpr KernelKind all_kinds[] = {KernelKind::cusp, KernelKind::spline, KernelKind::wendland};
+
+// Every set the library has, on the processor it was compiled for: the first is the baseline
+// (what use_baseline_instructions picks); `foreign` is a set of the other architecture, which
+// this binary must refuse.
+#if defined(__aarch64__)
+constexpr const char* instruction_sets[] = {"neon"};
+constexpr const char* foreign_set = "avx2";
+#else
+constexpr const char* instruction_sets[] = {"sse2", "avx2", "avx512"};
+constexpr const char* foreign_set = "neon";
+#endif
 
 // A sharp state with widths spread over the whole allowed range, so every path meets wide and
 // narrow kernels, close pairs and pairs at the support edge.
@@ -75,7 +87,7 @@ TEST_CASE("vectorised sums match the scalar reference loop to 1e-13") {
   }
 }
 
-TEST_CASE("every instruction set this CPU runs agrees with the baseline (SSE2) to 1e-13") {
+TEST_CASE("every instruction set this CPU runs agrees with the baseline (SSE2, NEON) to 1e-13") {
   for (KernelKind kind : all_kinds) {
     const std::string kind_name = to_string(kind);
     CAPTURE(kind_name);
@@ -85,9 +97,9 @@ TEST_CASE("every instruction set this CPU runs agrees with the baseline (SSE2) t
     DensityEstimator est(kind);
     est.prepare(base);
     est.use_baseline_instructions(true);
-    CHECK(std::string(est.instruction_set()) == "sse2");
+    CHECK(std::string(est.instruction_set()) == instruction_sets[0]);
     est.density_and_gradient(search, base);
-    for (const char* isa : {"avx2", "avx512"}) {
+    for (const char* isa : std::span(instruction_sets).subspan(1)) {
       if (pair_sums::find_range_functions(isa) == nullptr) {
         MESSAGE("this CPU does not run " << isa << ": not tested");
         continue;
@@ -100,7 +112,7 @@ TEST_CASE("every instruction set this CPU runs agrees with the baseline (SSE2) t
     }
   }
   DensityEstimator est(KernelKind::cusp);
-  CHECK_THROWS_AS(est.use_instruction_set("neon"), InvalidArgument);
+  CHECK_THROWS_AS(est.use_instruction_set(foreign_set), InvalidArgument);
 }
 
 // The particle sums take queries in groups of pair_sums::group_size through one support pass
@@ -112,7 +124,7 @@ TEST_CASE("queries summed in groups match queries summed one by one") {
   for (KernelKind kind : all_kinds) {
     const std::string kind_name = to_string(kind);
     CAPTURE(kind_name);
-    for (const char* isa : {"sse2", "avx2", "avx512"}) {
+    for (const char* isa : instruction_sets) {
       if (pair_sums::find_range_functions(isa) == nullptr) continue;
       CAPTURE(std::string(isa));
       static_assert(3003 % pair_sums::group_size != 0);

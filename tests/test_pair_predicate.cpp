@@ -72,14 +72,16 @@ TEST_CASE("borderline pairs: neighbour lists and SSE2 sums round u.u_j as unit_d
     REQUIRE(kept < static_cast<int>(pairs.size()));
   }
 
-#if defined(__FMA__)
+#if defined(__FMA__) || defined(__aarch64__)
   // A KINSPH_NATIVE build on an FMA machine contracts unit_dot and the SSE2 sums as well, in an
-  // order of the compiler's choosing: the header promises nothing for them there.
+  // order of the compiler's choosing: the header promises nothing for them there. Every aarch64
+  // CPU has FMA, so there GCC always contracts unit_dot.
   constexpr bool plain_promised = false;
 #else
   constexpr bool plain_promised = true;
 #endif
-  const std::pair<const char*, Rounding> sets[] = {{"sse2", plain}, {"avx2", avx2_contracted}, {"avx512", avx512_fma}};
+  const std::pair<const char*, Rounding> sets[] = {
+      {"sse2", plain}, {"avx2", avx2_contracted}, {"avx512", avx512_fma}, {"neon", avx2_contracted}};
   for (const auto& [isa, rounding] : sets) {
     if (pair_sums::find_range_functions(isa) == nullptr) continue;  // this CPU does not run it
     if (rounding == plain && !plain_promised) continue;
