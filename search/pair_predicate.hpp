@@ -17,6 +17,9 @@
 //    contracts it (-ffp-contract=fast is GCC's default in C++, ISO mode included); GCC 12 gives
 //    fma(uz, zj, fma(ux, xj, uy·yj)). A KINSPH_NATIVE (-march=native) build contracts unit_dot
 //    and the SSE2 sums too, in an order of the compiler's choosing.
+//  * On aarch64 every CPU has FMA, so GCC contracts unit_dot as well (in an order of its
+//    choosing), and the NEON sums run support_mask as AVX2 does: fma(uz, zj, fma(ux, xj, uy·yj)),
+//    GCC 12.
 // The roundings differ by an ulp or two of 1, so a pair with |u·u_j| within ~2⁻⁵¹ of cos(2h_j)
 // may be kept under one and dropped under another: by the AVX-512 sums and not by a neighbour
 // list, say. Such a pair sits at the edge of its support, where every kernel of the library
