@@ -8,7 +8,7 @@
 namespace kinsph {
 
 double geodesic_distance(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
-  return std::atan2(u.cross(v).norm(), u.dot(v));
+  return std::atan2(cross_exact(u, v).norm(), u.dot(v));
 }
 
 Eigen::Vector3d tangent_projection(const Eigen::Vector3d& u, const Eigen::Vector3d& w) {
@@ -16,7 +16,7 @@ Eigen::Vector3d tangent_projection(const Eigen::Vector3d& u, const Eigen::Vector
 }
 
 Eigen::Vector3d geodesic_gradient(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
-  const Eigen::Vector3d towards = u.cross(v).cross(u);  // |u|² v − (u·v) u
+  const Eigen::Vector3d towards = cross_exact(cross_exact(u, v), u);  // |u|² v − (u·v) u
   const double norm = towards.norm();
   if (norm == 0.0) return Eigen::Vector3d::Zero();
   return -towards / norm;

@@ -2,10 +2,27 @@
 // Geometry on the unit sphere S²: geodesic distance, tangent projection, the surface gradient of
 // the distance, steps that stay on the sphere, and rotations of a whole particle set.
 #include <Eigen/Dense>
+#include <cmath>
 
 #include "kinsph/core/particle_store.hpp"
 
 namespace kinsph {
+
+/// a·d − b·c from the exact parts of both products (p = a·d rounded, its error by an FMA, the same
+/// for b·c): to a few ulp, exactly 0 when the two products are equal and exactly the negation
+/// when the pairs are swapped, whatever the compiler contracts. The plain a·d − b·c does not
+/// give that: GCC's default -ffp-contract=fast makes it fma(a, d, −b·c), so u × u is the rounding
+/// error of one product (≈ 1e-17, not 0) — on every aarch64 build and x86-64 ones with FMA.
+inline double difference_of_products(double a, double d, double b, double c) noexcept {
+  const double p = a * d, q = b * c;
+  return (p - q) + (std::fma(a, d, -p) - std::fma(b, c, -q));
+}
+
+/// u × v by difference_of_products: u × u = 0 and v × u = −(u × v) exactly.
+inline Eigen::Vector3d cross_exact(const Eigen::Vector3d& u, const Eigen::Vector3d& v) noexcept {
+  return {difference_of_products(u.y(), v.z(), u.z(), v.y()), difference_of_products(u.z(), v.x(), u.x(), v.z()),
+          difference_of_products(u.x(), v.y(), u.y(), v.x())};
+}
 
 /// θ = atan2(|u×v|, u·v) ∈ [0, π]: accurate to ~1 ulp of π absolute also at θ ≈ 0 and θ ≈ π,
 /// where acos(u·v) loses half the digits. Inputs need not be normalised (the ratio is used).

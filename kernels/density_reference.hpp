@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "kinsph/core/errors.hpp"
+#include "kinsph/core/geometry.hpp"
 #include "kinsph/core/particle_store.hpp"
 #include "kinsph/kernels/cusp_kernel.hpp"
 #include "kinsph/kernels/kernel_integrals.hpp"
@@ -43,17 +44,6 @@ inline void kernel_and_slope(KernelKind kind, double theta, double cos_half, dou
   }
 }
 
-/// a·d − b·c with one rounding error at most (Kahan's difference of products), and exactly 0 when
-/// a·d and b·c are the same product, whatever the compiler contracts into FMAs: GCC's default
-/// -ffp-contract=fast turns the plain a·d − b·c into fma(a, d, −b·c), which for the self pair
-/// (u × u) leaves the rounding error of b·c, a false sin θ ≈ 1e-17 and a gradient term of O(1)
-/// (every aarch64 build, and x86-64 ones with FMA enabled).
-inline double difference_of_products(double a, double d, double b, double c) noexcept {
-  const double bc = b * c;
-  const double error = std::fma(-b, c, bc);  // bc − b·c, exact
-  return std::fma(a, d, -bc) + error;
-}
-
 }  // namespace reference_detail
 
 /// ψ and ∇_sψ at every particle, written to store.psi, gx, gy, gz. Returns the pairs counted.
@@ -80,9 +70,9 @@ std::size_t density_and_gradient_reference(KernelKind kind, const Search& search
         ++pairs;
         const double vx = sign * store.x[j], vy = sign * store.y[j], vz = sign * store.z[j];
         const double d = sign * dot;
-        const double cx = reference_detail::difference_of_products(uy, vz, uz, vy),
-                     cy = reference_detail::difference_of_products(uz, vx, ux, vz),
-                     cz = reference_detail::difference_of_products(ux, vy, uy, vx);
+        // Exactly 0 for the self pair under any contraction (core/geometry.hpp).
+        const double cx = difference_of_products(uy, vz, uz, vy), cy = difference_of_products(uz, vx, ux, vz),
+                     cz = difference_of_products(ux, vy, uy, vx);
         const double sin_theta = std::sqrt(cx * cx + cy * cy + cz * cz);
         const double theta = std::atan2(sin_theta, d);
         double k, dk;
