@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "kinsph/core/errors.hpp"
+#include "kinsph/core/geometry.hpp"
 #include "kinsph/core/particle_store.hpp"
 #include "kinsph/kernels/cusp_kernel.hpp"
 #include "kinsph/kernels/kernel_integrals.hpp"
@@ -69,7 +70,9 @@ std::size_t density_and_gradient_reference(KernelKind kind, const Search& search
         ++pairs;
         const double vx = sign * store.x[j], vy = sign * store.y[j], vz = sign * store.z[j];
         const double d = sign * dot;
-        const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+        // Exactly 0 for the self pair under any contraction (core/geometry.hpp).
+        const double cx = difference_of_products(uy, vz, uz, vy), cy = difference_of_products(uz, vx, ux, vz),
+                     cz = difference_of_products(ux, vy, uy, vx);
         const double sin_theta = std::sqrt(cx * cx + cy * cy + cz * cz);
         const double theta = std::atan2(sin_theta, d);
         double k, dk;
