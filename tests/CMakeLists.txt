@@ -3,11 +3,36 @@ find_package(doctest REQUIRED)
 add_library(kinsph_doctest_main OBJECT doctest_main.cpp)
 target_link_libraries(kinsph_doctest_main PUBLIC doctest::doctest)
 
+# Each test links the highest layer its source (and the test headers it includes) reaches, so a
+# build of a few tests compiles only the layers they need: the aarch64 job under qemu builds the
+# kernel tests without the solvers (.ci/aarch64).
+function(kinsph_test_library src out)
+  file(READ ${src} text)
+  string(REGEX MATCHALL "#include \"(tests/)?[a-z_]+\\.hpp\"" locals "${text}")
+  foreach(inc IN LISTS locals)
+    string(REGEX REPLACE "#include \"(tests/)?([a-z_]+\\.hpp)\"" "\\2" header "${inc}")
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${header})
+      file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${header} more)
+      string(APPEND text "${more}")
+    endif()
+  endforeach()
+  if(text MATCHES "kinsph/solvers/|kinsph/kinsph\\.hpp|kinsph/version\\.hpp|\"tools/|\"python/")
+    set(${out} kinsph::kinsph PARENT_SCOPE)
+  elseif(text MATCHES "kinsph/kernels/")
+    set(${out} kinsph_kernels PARENT_SCOPE)
+  elseif(text MATCHES "kinsph/search/")
+    set(${out} kinsph_search PARENT_SCOPE)
+  else()
+    set(${out} kinsph_core PARENT_SCOPE)
+  endif()
+endfunction()
+
 file(GLOB KINSPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src IN LISTS KINSPH_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE kinsph::kinsph kinsph_doctest_main kinsph_warnings)
+  kinsph_test_library(${src} layer)
+  target_link_libraries(${name} PRIVATE ${layer} kinsph_doctest_main kinsph_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})  # "tests/..." and "tools/..."
   target_compile_definitions(${name} PRIVATE KINSPH_BINARY_DIR="${PROJECT_BINARY_DIR}"
                              KINSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
