@@ -11,7 +11,10 @@ set format y '10^{%L}'
 set xlabel "wall seconds (2 threads)"
 set ylabel 'RMS_t ||<uu> - <uu>_{oracle}||_F'
 set title name.' : time to accuracy against the spectral oracle'
-set key top right
+# The SPH and BD errors lie in 1e-4 … 3e-2; the spectral reference reaches 1e-6 … 1e-14 in
+# under 0.1 s, below the plotted range (its points are in the CSV and the table).
+set yrange [1e-4:5e-2]
+set key bottom left
 set grid
 # The error levels of the docs' table.
 set arrow 1 from graph 0, first 1e-2 to graph 1, first 1e-2 nohead dashtype 2 linecolor rgb 'gray40'
