@@ -15,6 +15,9 @@
 #elif defined(__aarch64__) && defined(__GNUC__) && !defined(__clang__)
 #include <arm_neon.h>
 #define KINSPH_PAIR_SUMS_NEON 1
+#elif defined(__x86_64__) && defined(__clang__)
+#include <immintrin.h>
+#define KINSPH_PAIR_SUMS_X86_BASELINE 1
 #endif
 
 namespace kinsph::pair_sums {
@@ -102,8 +105,35 @@ const RangeFunctions* find_range_functions(std::string_view name) noexcept {
 // The one set, for the shared choice below (KINSPH_ISA=neon is accepted; any other name refused).
 constexpr const char* set_names[] = {"neon"};
 
+#elif defined(KINSPH_PAIR_SUMS_X86_BASELINE)
+
+// clang on x86-64 (the libFuzzer build of .ci/run, tooling): the baseline set only. The AVX2 and
+// AVX-512 regions above rely on GCC's `#pragma GCC target` reaching the included body's inline
+// functions, which this file has not been made to do under clang; a clang build is for checking
+// the code, not for speed.
+namespace isa_baseline {
+#define KINSPH_PAIR_LANES 2
+#include "kinsph/kernels/pair_sums_body.hpp"
+#undef KINSPH_PAIR_LANES
+}  // namespace isa_baseline
+
+const RangeFunctions& baseline_range_functions() noexcept {
+  static const RangeFunctions f = [] {
+    RangeFunctions g = isa_baseline::functions;
+    g.instruction_set = "sse2";
+    return g;
+  }();
+  return f;
+}
+
+const RangeFunctions* find_range_functions(std::string_view name) noexcept {
+  return name == "sse2" ? &baseline_range_functions() : nullptr;
+}
+
+constexpr const char* set_names[] = {"sse2"};
+
 #else
-#error "kernels/pair_sums.cpp: only x86-64 and aarch64 with GCC are provided for now"
+#error "kernels/pair_sums.cpp: only x86-64 (GCC: SSE2, AVX2, AVX-512; clang: SSE2) and aarch64 with GCC are provided for now"
 #endif
 
 // The choice among set_names, for every architecture.
