@@ -14,13 +14,20 @@
 #define KINSPH_PAIR_SUMS_X86 1
 #elif defined(__aarch64__) && defined(__GNUC__) && !defined(__clang__)
 #include <arm_neon.h>
-#define KINSPH_PAIR_SUMS_NEON 1
+#define KINSPH_PAIR_SUMS_ONE_SET "neon"
 #elif defined(__x86_64__) && defined(__clang__)
 #include <immintrin.h>
-#define KINSPH_PAIR_SUMS_X86_BASELINE 1
+#define KINSPH_PAIR_SUMS_ONE_SET "sse2"
 #endif
 
 namespace kinsph::pair_sums {
+
+namespace {
+RangeFunctions with_name(RangeFunctions f, const char* name) {
+  f.instruction_set = name;
+  return f;
+}
+}  // namespace
 
 #ifdef KINSPH_PAIR_SUMS_X86
 
@@ -50,13 +57,6 @@ namespace isa_avx512 {
 }  // namespace isa_avx512
 #pragma GCC pop_options
 
-namespace {
-RangeFunctions with_name(RangeFunctions f, const char* name) {
-  f.instruction_set = name;
-  return f;
-}
-}  // namespace
-
 const RangeFunctions& baseline_range_functions() noexcept {
   static const RangeFunctions f = with_name(isa_baseline::functions, "sse2");
   return f;
@@ -77,60 +77,34 @@ const RangeFunctions* find_range_functions(std::string_view name) noexcept {
 // This architecture's sets, best first; the last (the baseline) runs on every CPU.
 constexpr const char* set_names[] = {"avx512", "avx2", "sse2"};
 
-#elif defined(KINSPH_PAIR_SUMS_NEON)
+#elif defined(KINSPH_PAIR_SUMS_ONE_SET)
 
-// aarch64: Advanced SIMD (NEON) is part of the base architecture, so one set, 2 doubles per
-// vector, serves every Arm CPU and is the baseline as well as the best. Checked in the assembly
-// (aarch64-linux-gnu-objdump -d of pair_sums.cpp.o, GCC 12 -O3): the kept-pair loop issues fsqrt
-// v.2d (twice for cusp and spline gradients), fdiv v.2d and fmla/fmls v.2d, no libm call.
-namespace isa_neon {
-#define KINSPH_PAIR_LANES 2
-#include "kinsph/kernels/pair_sums_body.hpp"
-#undef KINSPH_PAIR_LANES
-}  // namespace isa_neon
-
-const RangeFunctions& baseline_range_functions() noexcept {
-  static const RangeFunctions f = [] {
-    RangeFunctions g = isa_neon::functions;
-    g.instruction_set = "neon";
-    return g;
-  }();
-  return f;
-}
-
-const RangeFunctions* find_range_functions(std::string_view name) noexcept {
-  return name == "neon" ? &baseline_range_functions() : nullptr;
-}
-
-// The one set, for the shared choice below (KINSPH_ISA=neon is accepted; any other name refused).
-constexpr const char* set_names[] = {"neon"};
-
-#elif defined(KINSPH_PAIR_SUMS_X86_BASELINE)
-
-// clang on x86-64 (the libFuzzer build of .ci/run, tooling): the baseline set only. The AVX2 and
-// AVX-512 regions above rely on GCC's `#pragma GCC target` reaching the included body's inline
-// functions, which this file has not been made to do under clang; a clang build is for checking
-// the code, not for speed.
+// One set, 2 doubles per vector, the baseline as well as the best:
+// - aarch64 ("neon"): Advanced SIMD is part of the base architecture, so it serves every Arm CPU.
+//   Checked in the assembly (aarch64-linux-gnu-objdump -d of pair_sums.cpp.o, GCC 12 -O3): the
+//   kept-pair loop issues fsqrt v.2d (twice for cusp and spline gradients), fdiv v.2d and
+//   fmla/fmls v.2d, no libm call.
+// - clang on x86-64 ("sse2": the libFuzzer build of .ci/run, tooling). The AVX2 and AVX-512
+//   regions above rely on GCC's `#pragma GCC target` reaching the included body's inline
+//   functions, which this file has not been made to do under clang; a clang build is for
+//   checking the code, not for speed.
 namespace isa_baseline {
 #define KINSPH_PAIR_LANES 2
 #include "kinsph/kernels/pair_sums_body.hpp"
 #undef KINSPH_PAIR_LANES
 }  // namespace isa_baseline
 
+// The one set, for the shared choice below (KINSPH_ISA accepts its name and refuses any other).
+constexpr const char* set_names[] = {KINSPH_PAIR_SUMS_ONE_SET};
+
 const RangeFunctions& baseline_range_functions() noexcept {
-  static const RangeFunctions f = [] {
-    RangeFunctions g = isa_baseline::functions;
-    g.instruction_set = "sse2";
-    return g;
-  }();
+  static const RangeFunctions f = with_name(isa_baseline::functions, set_names[0]);
   return f;
 }
 
 const RangeFunctions* find_range_functions(std::string_view name) noexcept {
-  return name == "sse2" ? &baseline_range_functions() : nullptr;
+  return name == set_names[0] ? &baseline_range_functions() : nullptr;
 }
-
-constexpr const char* set_names[] = {"sse2"};
 
 #else
 #error "kernels/pair_sums.cpp: only x86-64 (GCC: SSE2, AVX2, AVX-512; clang: SSE2) and aarch64 with GCC are provided for now"
