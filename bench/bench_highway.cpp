@@ -163,10 +163,9 @@ HWY_AFTER_NAMESPACE();
 #include <cmath>
 #include <ctime>
 #include <memory>
-#include <numbers>
-#include <random>
 #include <vector>
 
+#include "kinsph/core/initial_states.hpp"
 #include "kinsph/core/particle_store.hpp"
 #include "kinsph/core/watson.hpp"
 #include "kinsph/kernels/adaptive_width.hpp"
@@ -182,8 +181,9 @@ HWY_EXPORT(CuspCompressRegister);
 namespace {
 using namespace kinsph;
 
-// The state of bench_density at N = 10⁴ (Watson κ = 50, adaptive widths, cusp), every query's
-// ranges collected once, and the sums' per-slot constants as DensityEstimator::prepare makes them.
+// A state like bench_density's at N = 10⁴ (Watson κ = 50 from fill_watson, adaptive widths,
+// cusp), every query's ranges collected once, and the sums' per-slot constants as
+// DensityEstimator::prepare makes them.
 struct Case {
   ParticleStore store;
   CellListSearch search;
@@ -199,14 +199,7 @@ const Case& the_case() {
     constexpr std::size_t n = 10000;
     constexpr double kappa = 50.0;
     ParticleStore& s = k->store;
-    s.resize(n);
-    std::mt19937_64 rng(2024 + n);
-    std::uniform_real_distribution<double> uni(0.0, 1.0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double z = watson_abs_cos_quantile(kappa, uni(rng)) * (uni(rng) < 0.5 ? -1.0 : 1.0);
-      const double r = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = 2.0 * std::numbers::pi * uni(rng);
-      s.x[i] = r * std::cos(phi), s.y[i] = r * std::sin(phi), s.z[i] = z;
-    }
+    fill_watson(s, n, kappa, Eigen::Vector3d::UnitZ(), 2024 + n);
     const AdaptiveWidthRule rule(KernelKind::cusp, 0.354 * std::pow(10.0, -1.0 / 3.0), n);
     for (std::size_t i = 0; i < n; ++i) s.set_width(i, rule.width(watson_density(kappa, s.z[i])));
     refine_adaptive_widths(rule, DensityEstimator(KernelKind::cusp), k->search, s, 1);
