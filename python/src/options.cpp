@@ -62,14 +62,15 @@ void bind_sph_options(py::module_& m) {
         }),
         py::kw_only(), py::arg("N") = 289, py::arg("H") = 0.6, py::arg("width") = "adaptive",
         py::arg("kernel") = "cusp", py::arg("search") = "cells", py::arg("integrator") = "euler",
-        py::arg("dt") = py::float_(0.03), py::arg("step_safety") = SphOptions{}.step_safety, py::arg("tol") = 1e-6, py::arg("seed") = 1, py::arg("init") = "isotropic",
+        py::arg("dt") = py::float_(0.03), py::arg("step_safety") = SphOptions{}.step_safety, py::arg("tol") = 1e-6,
+        py::arg("seed") = 1, py::arg("init") = "isotropic",
         py::arg("mean_field") = "kernel", py::arg("pilot") = "previous",
         "N particles; H the mean (adaptive) or fixed kernel width in (0, pi/4]; width adaptive|fixed;\n"
         "kernel cusp|spline|wendland; search cells|projection|brute; integrator euler|heun|rk4|adaptive;\n"
         "dt the step (the first trial step of adaptive), or \"auto\": step_safety (in (0, 1]) times the\n"
         "stable-step estimate before every step, following the widths; tol the local error of adaptive; seed of the\n"
         "initial particles; init isotropic|fibonacci|nematic-x|nematic-y|nematic-z; mean_field\n"
-        "kernel|particles (where the Maier-Saupe S comes from); pilot previous|fixed|lagged (the adaptive\n"
+        "kernel|particles (where the Maier-Saupe S comes from); pilot previous|fixed|lagged|bingham (the adaptive\n"
         "widths' pilot density). Raises InvalidArgument naming the first bad one.");
   c.def_readonly("N", &SphOptions::N)
       .def_readonly("H", &SphOptions::H)
@@ -84,7 +85,7 @@ void bind_sph_options(py::module_& m) {
   def_choice(c, "search", &SphOptions::search, "cells | projection | brute");
   def_choice(c, "integrator", &SphOptions::integrator, "euler | heun | rk4 | adaptive");
   def_choice(c, "mean_field", &SphOptions::mean_field, "kernel | particles");
-  def_choice(c, "pilot", &SphOptions::pilot, "previous | fixed | lagged");
+  def_choice(c, "pilot", &SphOptions::pilot, "previous | fixed | lagged | bingham");
 }
 
 void bind_spectral_options(py::module_& m) {
