@@ -33,6 +33,11 @@ if(KINSPH_SANITIZE)
   target_compile_options(kinsph_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
   target_link_options(kinsph_warnings INTERFACE -fsanitize=address,undefined)
+  # Instrumented loops at -O1 often cannot take `omp simd`; clang says so as a -Werror warning.
+  # Speed is not what a sanitized build is for.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    target_compile_options(kinsph_warnings INTERFACE -Wno-pass-failed)
+  endif()
 endif()
 
 # Release flags are CMake's own for the compiler (-O3 -DNDEBUG for GCC and Clang); the project's
