@@ -9,12 +9,14 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <map>
 #include <memory>
 #include <numbers>
 #include <random>
+#include <span>
 #include <tuple>
 #include <vector>
 
@@ -133,15 +135,18 @@ void BM_density_gradient_scalar_reference(benchmark::State& st) {
 
 // The instruction sets side by side (for docs/benchmarks.md's per-set table): each set this CPU
 // runs, forced, one thread, every kernel, through the particle sums (queries in groups where the
-// set groups them) and through the point sums (every query alone: density_and_gradient_at at the
-// particles' own positions, the same pairs). args: N, kernel, set (0 sse2, 1 avx2, 2 avx512),
-// path (0 particles, 1 points). A set the CPU lacks is skipped with a message.
+// set groups them) and through the point sums at the particles' own positions (the same pairs),
+// shuffled, either all in one call (`points`: grouped again in locality order) or one point per
+// call (`single`: every query alone, the call's own overhead included). args: N, kernel, set
+// (0 sse2, 1 avx2, 2 avx512), path (0 particles, 1 points, 2 single). A set the CPU lacks is
+// skipped with a message.
 void BM_density_gradient_set(benchmark::State& st) {
   static constexpr const char* set_names[] = {"sse2", "avx2", "avx512"};
+  static constexpr const char* path_names[] = {"groups", "points", "single"};
   const auto n = static_cast<std::size_t>(st.range(0));
   const auto kind = static_cast<KernelKind>(st.range(1));
   const char* isa = set_names[st.range(2)];
-  const bool points = st.range(3) == 1;
+  const auto path = st.range(3);
   if (pair_sums::find_range_functions(isa) == nullptr) {
     st.SkipWithError("this CPU does not run the instruction set");
     return;
@@ -151,20 +156,35 @@ void BM_density_gradient_set(benchmark::State& st) {
   est.use_instruction_set(isa);
   est.prepare(s.store);
   omp_set_num_threads(1);
-  std::vector<Eigen::Vector3d> at(points ? n : 0), gradient(at.size());
-  std::vector<double> psi(at.size());
-  for (std::size_t i = 0; i < at.size(); ++i) at[i] = {s.store.x[i], s.store.y[i], s.store.z[i]};
+  const std::size_t m = path == 0 ? 0 : n;
+  std::vector<std::size_t> slot(m);
+  for (std::size_t k = 0; k < m; ++k) slot[k] = k;
+  std::shuffle(slot.begin(), slot.end(), std::mt19937_64(7));
+  std::vector<Eigen::Vector3d> at(m), gradient(m);
+  std::vector<double> psi(m);
+  for (std::size_t k = 0; k < m; ++k) at[k] = {s.store.x[slot[k]], s.store.y[slot[k]], s.store.z[slot[k]]};
   const double cpu0 = process_cpu_seconds();
   std::uint64_t pairs = 0;
   for (auto _ : st) {
-    pairs = points ? est.density_and_gradient_at(s.search, s.store, at, psi, gradient)
-                   : est.density_and_gradient(s.search, s.store);
+    if (path == 0) {
+      pairs = est.density_and_gradient(s.search, s.store);
+    } else if (path == 1) {
+      pairs = est.density_and_gradient_at(s.search, s.store, at, psi, gradient);
+    } else {
+      pairs = 0;
+      for (std::size_t k = 0; k < m; ++k)
+        pairs += est.density_and_gradient_at(s.search, s.store, std::span(&at[k], 1), std::span(&psi[k], 1),
+                                             std::span(&gradient[k], 1));
+    }
     benchmark::ClobberMemory();
   }
   const double cpu = process_cpu_seconds() - cpu0;
-  for (std::size_t i = 0; i < at.size(); ++i)  // for the error counters
-    s.store.psi[i] = psi[i], s.store.gx[i] = gradient[i].x(), s.store.gy[i] = gradient[i].y(), s.store.gz[i] = gradient[i].z();
-  st.SetLabel(std::string(to_string(kind)) + "/" + est.instruction_set() + (points ? "/single" : "/groups"));
+  for (std::size_t k = 0; k < m; ++k) {  // for the error counters
+    const std::size_t i = slot[k];
+    s.store.psi[i] = psi[k], s.store.gx[i] = gradient[k].x(), s.store.gy[i] = gradient[k].y(),
+    s.store.gz[i] = gradient[k].z();
+  }
+  st.SetLabel(std::string(to_string(kind)) + "/" + est.instruction_set() + "/" + path_names[path]);
   report(st, pairs, 1, s.store, cpu);
 }
 
@@ -192,8 +212,8 @@ BENCHMARK(BM_density_gradient)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.05);
 BENCHMARK(BM_density_gradient_set)
-    ->ArgsProduct({{10000}, {0, 1, 2}, {0, 1, 2}, {0, 1}})
-    ->ArgNames({"N", "kernel", "set", "points"})
+    ->ArgsProduct({{10000}, {0, 1, 2}, {0, 1, 2}, {0, 1, 2}})
+    ->ArgNames({"N", "kernel", "set", "path"})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.05);

@@ -29,6 +29,7 @@
 #include "kinsph/core/particle_store.hpp"
 #include "kinsph/kernels/kernel_kind.hpp"
 #include "kinsph/kernels/pair_sums.hpp"
+#include "kinsph/search/locality_order.hpp"
 #include "kinsph/search/neighbour_search.hpp"
 #include "kinsph/search/slot_range.hpp"
 
@@ -58,7 +59,9 @@ class DensityEstimator {
   std::uint64_t density_and_gradient(const Search& search, ParticleStore& store) const {
     return run_at_particles<true>(search, store);
   }
-  /// ψ at arbitrary unit vectors (a grid, a ψ(θ) profile); out.size() == points.size().
+  /// ψ at arbitrary unit vectors (a grid, a ψ(θ) profile); out.size() == points.size(). Nearby
+  /// points are summed in groups, as the particle sums are (so the same rounding class of result,
+  /// not the bits of a point taken alone); one point, or fewer than pair_sums::group_size, alone.
   template <class Search>
   std::uint64_t density_at(const Search& search, const ParticleStore& store, std::span<const Eigen::Vector3d> points,
                            std::span<double> out) const;
@@ -233,17 +236,51 @@ std::uint64_t DensityEstimator::run_at_points(const Search& search, const Partic
   const pair_sums::Sources src = sources_for(store);
   const pair_sums::ShapeFunctions& f = shape_functions();
   const pair_sums::RangeFunction sum_range = Gradient ? f.density_gradient : f.density;
+  const pair_sums::GroupRangeFunction sum_group = Gradient ? f.density_gradient_group : f.density_group;
+  // Arbitrary points, taken in locality order (search/locality_order.hpp) in groups of
+  // pair_sums::group_size, so that nearby ones share one pass 1 and one gather as store
+  // neighbours do in the particle sums. Correct for any points (each query keeps only its own
+  // pairs); fast where the points are dense enough that a group's candidates overlap. The groups
+  // depend on the points alone, never on the thread; a short last group, fewer points than a
+  // group, and a set without groups take each point alone.
   const auto n = static_cast<std::ptrdiff_t>(points.size());
-  std::uint64_t pairs = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const double ux = points[i].x(), uy = points[i].y(), uz = points[i].z();
-    const pair_sums::Sums s = density_detail::query_sum(search, sum_range, src, ux, uy, uz);
+  auto write = [&](std::size_t i, const pair_sums::Sums& s) {
     out[i] = s.psi;
-    if constexpr (Gradient)
-      gradient[i] = Eigen::Vector3d(0.5 * s.radial * ux - s.tx, 0.5 * s.radial * uy - s.ty,
-                                    0.5 * s.radial * uz - s.tz);
-    pairs += static_cast<std::uint64_t>(s.pairs);
+    if constexpr (Gradient) {
+      const Eigen::Vector3d& u = points[i];
+      // Σ g (v − (u·v)u) = −T + (R/2) u   (pair_sums.hpp).
+      gradient[i] = Eigen::Vector3d(0.5 * s.radial * u.x() - s.tx, 0.5 * s.radial * u.y() - s.ty,
+                                    0.5 * s.radial * u.z() - s.tz);
+    }
+    return static_cast<std::uint64_t>(s.pairs);
+  };
+  constexpr auto group = static_cast<std::ptrdiff_t>(pair_sums::group_size);
+  std::uint64_t pairs = 0;
+  if (n < group) {  // no group: no order to find, no thread team to start (each costs about a query)
+    for (std::size_t i = 0; i < points.size(); ++i)
+      pairs += write(i, density_detail::query_sum(search, sum_range, src, points[i].x(), points[i].y(), points[i].z()));
+    return pairs;
+  }
+  const std::vector<std::uint32_t> order = locality_order(points);
+  const std::ptrdiff_t groups = (n + group - 1) / group;
+#pragma omp parallel for schedule(dynamic, 8) reduction(+ : pairs)
+  for (std::ptrdiff_t m = 0; m < groups; ++m) {
+    const std::ptrdiff_t first = group * m;
+    if (first + group > n || sum_group == nullptr) {
+      for (std::ptrdiff_t k = first; k < std::min(first + group, n); ++k) {
+        const Eigen::Vector3d& u = points[order[k]];
+        pairs += write(order[k], density_detail::query_sum(search, sum_range, src, u.x(), u.y(), u.z()));
+      }
+      continue;
+    }
+    double u[3 * pair_sums::group_size];
+    for (std::ptrdiff_t q = 0; q < group; ++q) {
+      const Eigen::Vector3d& p = points[order[first + q]];
+      u[3 * q] = p.x(), u[3 * q + 1] = p.y(), u[3 * q + 2] = p.z();
+    }
+    pair_sums::Sums s[pair_sums::group_size];
+    density_detail::query_group_sum(search, sum_range, sum_group, src, u, s);
+    for (std::ptrdiff_t q = 0; q < group; ++q) pairs += write(order[first + q], s[q]);
   }
   return pairs;
 }

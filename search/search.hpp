@@ -23,6 +23,7 @@
 
 #include "kinsph/search/brute_force_search.hpp"
 #include "kinsph/search/cell_list_search.hpp"
+#include "kinsph/search/locality_order.hpp"
 #include "kinsph/search/neighbour_list.hpp"
 #include "kinsph/search/neighbour_search.hpp"
 #include "kinsph/search/pair_predicate.hpp"

@@ -145,14 +145,36 @@ TEST_CASE("queries summed in groups match queries summed one by one") {
       est.use_instruction_set(isa);
       est.prepare(paired);
       const std::uint64_t paired_pairs = est.density_and_gradient(search, paired);
-      std::vector<Eigen::Vector3d> points(paired.size()), gradient(paired.size());
-      for (std::size_t i = 0; i < paired.size(); ++i) points[i] = {paired.x[i], paired.y[i], paired.z[i]};
+      // One point per call: fewer points than a group, so each is summed alone.
       ParticleStore single = paired;
-      const std::uint64_t single_pairs = est.density_and_gradient_at(search, single, points, single.psi, gradient);
-      for (std::size_t i = 0; i < single.size(); ++i)
-        single.gx[i] = gradient[i].x(), single.gy[i] = gradient[i].y(), single.gz[i] = gradient[i].z();
+      std::uint64_t single_pairs = 0;
+      for (std::size_t i = 0; i < single.size(); ++i) {
+        const Eigen::Vector3d point{paired.x[i], paired.y[i], paired.z[i]};
+        Eigen::Vector3d gradient;
+        single_pairs += est.density_and_gradient_at(search, single, std::span(&point, 1),
+                                                    std::span(&single.psi[i], 1), std::span(&gradient, 1));
+        single.gx[i] = gradient.x(), single.gy[i] = gradient.y(), single.gz[i] = gradient.z();
+      }
       CHECK(single_pairs == paired_pairs);
       check_close(single, paired, 0.05);
+      // All points in one call, shuffled: grouped in locality order, whatever order they come in.
+      std::vector<std::size_t> shuffled(paired.size());
+      for (std::size_t i = 0; i < shuffled.size(); ++i) shuffled[i] = i;
+      std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(18));
+      std::vector<Eigen::Vector3d> points(paired.size()), gradient(paired.size());
+      std::vector<double> psi(paired.size());
+      for (std::size_t k = 0; k < shuffled.size(); ++k) {
+        const std::size_t i = shuffled[k];
+        points[k] = {paired.x[i], paired.y[i], paired.z[i]};
+      }
+      CHECK(est.density_and_gradient_at(search, paired, points, psi, gradient) == paired_pairs);
+      ParticleStore grouped = paired;
+      for (std::size_t k = 0; k < shuffled.size(); ++k) {
+        const std::size_t i = shuffled[k];
+        grouped.psi[i] = psi[k], grouped.gx[i] = gradient[k].x(), grouped.gy[i] = gradient[k].y(),
+        grouped.gz[i] = gradient[k].z();
+      }
+      check_close(grouped, single, 0.05);
     }
   }
 }
@@ -208,6 +230,19 @@ TEST_CASE("1 and 2 threads give bitwise identical results on every instruction s
     CHECK(std::memcmp(one.gx.data(), two.gx.data(), bytes) == 0);
     CHECK(std::memcmp(one.gy.data(), two.gy.data(), bytes) == 0);
     CHECK(std::memcmp(one.gz.data(), two.gz.data(), bytes) == 0);
+    // The point sums too (their groups come from the points' locality order, not the thread).
+    std::vector<Eigen::Vector3d> points(one.size()), g1(one.size()), g2(one.size());
+    std::vector<double> p1(one.size()), p2(one.size());
+    std::mt19937_64 rng(19);
+    std::normal_distribution<double> normal;
+    for (auto& p : points) p = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    omp_set_num_threads(1);
+    est.density_and_gradient_at(search, one, points, p1, g1);
+    omp_set_num_threads(2);
+    est.density_and_gradient_at(search, one, points, p2, g2);
+    omp_set_num_threads(saved);
+    CHECK(std::memcmp(p1.data(), p2.data(), bytes) == 0);
+    CHECK(std::memcmp(g1.data(), g2.data(), one.size() * sizeof(Eigen::Vector3d)) == 0);
   }
 }
 

@@ -1,0 +1,79 @@
+// The locality order of arbitrary points (search/locality_order.hpp): a permutation, the same
+// key for u and −u, and consecutive points near each other.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "kinsph/search/locality_order.hpp"
+
+using namespace kinsph;
+
+namespace {
+
+std::vector<Eigen::Vector3d> random_points(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal;
+  std::vector<Eigen::Vector3d> p(n);
+  for (auto& u : p) u = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+  return p;
+}
+
+// Distance between u and v as the searches see it: the nearer of v and −v.
+double folded_chord(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  return std::min((u - v).norm(), (u + v).norm());
+}
+
+double median_step(const std::vector<Eigen::Vector3d>& p, const std::vector<std::uint32_t>& order) {
+  std::vector<double> steps;
+  for (std::size_t k = 1; k < order.size(); ++k) steps.push_back(folded_chord(p[order[k - 1]], p[order[k]]));
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  return steps[steps.size() / 2];
+}
+
+}  // namespace
+
+TEST_CASE("the order is a permutation, a function of the points alone") {
+  const auto p = random_points(5000, 1);
+  const auto order = locality_order(p);
+  std::vector<std::uint32_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::uint32_t i = 0; i < sorted.size(); ++i) REQUIRE(sorted[i] == i);
+  CHECK(locality_order(p) == order);
+  CHECK(locality_order(std::span<const Eigen::Vector3d>{}).empty());
+}
+
+TEST_CASE("u and -u share a key; the axes and coordinates at +-1 stay on their face") {
+  for (const auto& u : random_points(1000, 2)) REQUIRE(locality_key(u) == locality_key(-u));
+  for (int axis = 0; axis < 3; ++axis) {
+    Eigen::Vector3d e = Eigen::Vector3d::Zero();
+    e[axis] = 1.0;
+    CHECK((locality_key(e) >> 30) == static_cast<std::uint32_t>(axis));
+    CHECK(locality_key(-e) == locality_key(e));
+  }
+  // On a face edge |u_x| = |u_y|: the first axis of the largest wins, the other coordinate is +-1
+  // and must land in the last cell, not past it (bits 30-31 hold the face).
+  const Eigen::Vector3d edge = Eigen::Vector3d(1, 1, 0).normalized();
+  CHECK((locality_key(edge) >> 30) == 0u);
+  CHECK((locality_key(Eigen::Vector3d(1, 1, 1).normalized()) >> 30) == 0u);
+}
+
+TEST_CASE("consecutive points are near: the median step is about the points' spacing") {
+  // n points folded onto a hemisphere (area 2π) are √(2π/n) apart; a Morton walk of a square's
+  // grid steps about one spacing in its median (a quarter of its steps cross to a neighbouring
+  // square of twice the size), against ≈ 1.2 between random points of a hemisphere.
+  for (std::size_t n : {1000u, 20000u}) {
+    CAPTURE(n);
+    const auto p = random_points(n, 3 + n);
+    const double spacing = std::sqrt(2 * std::numbers::pi / static_cast<double>(n));
+    std::vector<std::uint32_t> given(n);
+    for (std::uint32_t i = 0; i < n; ++i) given[i] = i;
+    const double ordered = median_step(p, locality_order(p)), unordered = median_step(p, given);
+    MESSAGE("median step " << ordered << " (spacing " << spacing << ", unordered " << unordered << ")");
+    CHECK(ordered < 2.0 * spacing);
+    CHECK(unordered > 0.8);
+  }
+}
