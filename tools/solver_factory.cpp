@@ -6,6 +6,7 @@
 #include "kinsph/core/errors.hpp"
 #include "kinsph/core/initial_states.hpp"
 #include "kinsph/solvers/accuracy/resolution.hpp"
+#include "kinsph/solvers/accuracy/sph_resolution.hpp"
 #include "kinsph/solvers/bd/brownian_solver.hpp"
 #include "kinsph/solvers/spectral/spectral_solver.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
@@ -59,11 +60,15 @@ void refuse_inapplicable(const Options& o, const std::string& method) {
 std::string apply_accuracy_preset(Options& o, const std::string& method, const DoiModel& model, double t_end,
                                   double& predicted) {
   const double target = o.real("accuracy", 0.0);
-  if (o.text("init", "isotropic") != "isotropic")
-    throw UsageError{"option --accuracy: the error models are measured from an isotropic start (allowed with: --init isotropic)"};
+  // SPH's model is measured from the Fibonacci set, the deterministic isotropic start.
+  const std::string init = o.text("init", "isotropic");
+  if (init != "isotropic" && !(method == "sph" && init == "fibonacci"))
+    throw UsageError{"option --accuracy: the error models are measured from an isotropic start (allowed with: --init "
+                     "isotropic, or fibonacci for sph)"};
   Resolution r;
   try {
-    r = choose_resolution(method == "bd" ? Method::bd : Method::spectral, model, t_end, target);
+    const Method m = method == "bd" ? Method::bd : method == "sph" ? Method::sph : Method::spectral;
+    r = choose_resolution(m, model, t_end, target);
   } catch (const InvalidArgument& e) {
     throw UsageError{"option --accuracy: " + std::string(e.what())};
   }
@@ -74,6 +79,16 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
   if (method == "bd") {
     choose("N", std::to_string(r.bd.N));
     choose("dt", text_of(r.bd.dt));
+  } else if (method == "sph") {
+    choose("N", std::to_string(r.sph.N));
+    // The width keeps the preset's neighbour count at the N that runs, the user's or the preset's.
+    choose("H", text_of(sph_preset_options(static_cast<std::size_t>(o.integer("N", 0))).H));
+    choose("kernel", to_string(r.sph.kernel));
+    choose("width", to_string(r.sph.width));
+    if (o.text("width", "") == "adaptive") choose("pilot", to_string(r.sph.pilot));
+    choose("integrator", to_string(r.sph.integrator));
+    choose("dt", "auto");
+    choose("init", r.sph.init);
   } else {
     choose("L", std::to_string(r.spectral.L));
     choose("tol", text_of(r.spectral.tol));

@@ -5,6 +5,7 @@
 #include "kinsph/core/errors.hpp"
 #include "kinsph/solvers/accuracy/bd_resolution.hpp"
 #include "kinsph/solvers/accuracy/spectral_resolution.hpp"
+#include "kinsph/solvers/accuracy/sph_resolution.hpp"
 
 namespace kinsph {
 
@@ -43,9 +44,19 @@ Resolution choose_resolution(Method method, const DoiModel& model, double t_end,
           target_rms_error, c.options.L, c.options.tol, c.estimated_rms_error, c.pilot_seconds);
       return r;
     }
-    case Method::sph: break;
+    case Method::sph: {
+      const SphChoice c = choose_sph_resolution(model, t_end, target_rms_error);
+      r.sph = c.options;
+      r.predicted_rms_error = c.predicted_rms_error;
+      r.description = format(
+          "accuracy %g: sph N = %zu, H = %.3g, wendland, adaptive widths, bingham pilot, heun, dt auto x %g, "
+          "fibonacci start (predicted RMS <uu> error %.2g; pilot to N = %zu, rate %.2f, %.2f s)",
+          target_rms_error, c.options.N, c.options.H, c.options.step_safety, c.predicted_rms_error,
+          c.pilot_largest_N, c.rate, c.pilot_seconds);
+      return r;
+    }
   }
-  throw_invalid("method", "sph", "bd or spectral (the SPH error model is not part of the preset yet)");
+  throw_invalid("method", static_cast<int>(method), "sph, spectral or bd");
 }
 
 }  // namespace kinsph

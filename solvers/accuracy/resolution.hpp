@@ -2,12 +2,14 @@
 // The --accuracy preset: a method's resolution chosen from its measured error model so that the
 // RMS over the run of ‖⟨uu⟩ − ⟨uu⟩_exact‖_F (uu_error.hpp) is at most a target E, from an
 // isotropic start. Each method's choice is one function (bd_resolution.hpp,
-// spectral_resolution.hpp); this header dispatches and describes the choice in one line.
+// spectral_resolution.hpp, sph_resolution.hpp); this header dispatches and describes the choice
+// in one line.
 #include <string>
 
 #include "kinsph/solvers/bd/brownian_solver.hpp"
 #include "kinsph/solvers/solver.hpp"
 #include "kinsph/solvers/spectral/spectral_solver.hpp"
+#include "kinsph/solvers/sph/sph_options.hpp"
 
 namespace kinsph {
 
@@ -17,12 +19,12 @@ struct Resolution {
   Method method = Method::bd;
   BrownianOptions bd;          // set when method == bd
   SpectralOptions spectral;    // set when method == spectral
+  SphOptions sph;              // set when method == sph
   double predicted_rms_error = 0;
   std::string description;     // one line: the choice, the target and the predicted error
 };
 
-/// InvalidArgument("method") for sph (its error model is not part of the preset yet), and the
-/// method's own errors for E and t_end.
+/// The method's own InvalidArgument for E and t_end.
 Resolution choose_resolution(Method method, const DoiModel& model, double t_end, double target_rms_error);
 
 }  // namespace kinsph

@@ -1,0 +1,126 @@
+// Measures the SPH preset's error model (solvers/accuracy/sph_resolution.hpp, docs/accuracy.md)
+// against the spectral oracle (L = 32, tol 1e-10).
+//   fit_sph_error_model levels N_max CASE...  the pilot's runs N = 250, 500, … ≤ N_max: each
+//       run's true RMS error, the difference d_k to the next run, the local rate of the d's and
+//       the estimate e_k = d_k/(1 − 2^(−p)) with its ratio to the true error;
+//   fit_sph_error_model check E CASE...       the preset's choice at target E, its run's true
+//       error and the wall seconds of the pilot and of the run.
+// CASEs: the time-to-accuracy grid's flows (elongation, shear, planar, mixed: the fit) and the
+// held-out ones (shear2, shear6, planar5, mixed17).
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "kinsph/core/errors.hpp"
+#include "kinsph/core/flow.hpp"
+#include "kinsph/solvers/accuracy/sph_resolution.hpp"
+#include "kinsph/solvers/accuracy/uu_error.hpp"
+#include "kinsph/solvers/spectral/spectral_solver.hpp"
+#include "kinsph/solvers/sph/sph_solver.hpp"
+
+namespace {
+
+using namespace kinsph;
+
+struct Case {
+  DoiModel model;
+  double t_end;
+};
+
+std::map<std::string, Case> cases() {
+  Eigen::Matrix3d mixed, strong;
+  mixed << 0.5, 1, 0, 2, -1, 0, 0, 0, 0.5;
+  strong << -4, 6, 0, -3, -2, 8, 0, -9, 6;  // ‖κ‖_F ≈ 17, traceless, strain and rotation
+  return {{"elongation", {{7.5, Flow::elongation(2.0)}, 6.0}}, {"shear", {{4.0, Flow::shear(1.0)}, 10.0}},
+          {"planar", {{6.0, Flow::planar_elongation(3.0)}, 6.0}}, {"mixed", {{3.0, Flow(mixed)}, 6.0}},
+          {"shear2", {{2.0, Flow::shear(2.0)}, 4.0}},          {"shear6", {{6.0, Flow::shear(3.0)}, 4.0}},
+          {"planar5", {{5.0, Flow::planar_elongation(2.0)}, 4.0}}, {"mixed17", {{5.0, Flow(strong)}, 2.0}}};
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+std::vector<Eigen::Matrix3d> oracle(const Case& c) {
+  SpectralSolver s(c.model, SpectralOptions{32, 1e-10, "isotropic", 0.0});
+  return sample_second_moments(s, c.t_end);
+}
+
+std::vector<Eigen::Matrix3d> sph_run(const Case& c, std::size_t N, double& seconds) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SphSolver s(c.model, sph_preset_options(N));
+  s.on_warning = {};
+  auto uu = sample_second_moments(s, c.t_end);
+  seconds = seconds_since(t0);
+  return uu;
+}
+
+void levels(const std::string& name, const Case& c, std::size_t N_max) {
+  const auto exact = oracle(c);
+  std::vector<std::vector<Eigen::Matrix3d>> runs;
+  std::vector<std::size_t> Ns;
+  std::vector<double> secs;
+  for (std::size_t N = sph_pilot_start; N <= N_max; N *= 2) {
+    double s = 0;
+    runs.push_back(sph_run(c, N, s));
+    Ns.push_back(N);
+    secs.push_back(s);
+  }
+  std::vector<double> d;
+  for (std::size_t k = 0; k + 1 < runs.size(); ++k) d.push_back(rms_uu_error(runs[k], runs[k + 1]));
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const double error = rms_uu_error(runs[k], exact);
+    std::printf("%-10s N=%-6zu %7.2fs  error=%.3e", name.c_str(), Ns[k], secs[k], error);
+    if (k < d.size()) std::printf("  d=%.3e", d[k]);
+    if (k >= 1 && k < d.size()) {
+      const double local = std::log2(d[k - 1] / d[k]);
+      const double p = std::clamp(local, sph_min_rate, 1.0);
+      const double estimate = d[k] / (1 - std::pow(2.0, -p));
+      std::printf("  rate=%.2f  e=%.3e  e/error=%.2f", local, estimate, estimate / error);
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+}
+
+void check(const std::string& name, const Case& c, double E) {
+  const auto exact = oracle(c);
+  try {
+    const SphChoice choice = choose_sph_resolution(c.model, c.t_end, E);
+    double s = 0;
+    const auto uu = sph_run(c, choice.options.N, s);
+    std::printf("%-10s E=%-7g N=%-6zu rate=%.2f pilot-to=%-6zu predicted=%.3e measured=%.3e pilot=%.2fs run=%.2fs %s\n",
+                name.c_str(), E, choice.options.N, choice.rate, choice.pilot_largest_N, choice.predicted_rms_error,
+                rms_uu_error(uu, exact), choice.pilot_seconds, s, rms_uu_error(uu, exact) <= E ? "ok" : "FAILS");
+  } catch (const InvalidArgument& e) {
+    std::printf("%-10s E=%-7g refused: %s\n", name.c_str(), E, e.what());
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: fit_sph_error_model levels N_max CASE... | check E CASE...\n");
+    return 2;
+  }
+  const std::string mode = argv[1];
+  const double value = std::atof(argv[2]);
+  const auto all = cases();
+  for (int i = 3; i < argc; ++i) {
+    const auto it = all.find(argv[i]);
+    if (it == all.end()) {
+      std::fprintf(stderr, "unknown case %s\n", argv[i]);
+      return 2;
+    }
+    if (mode == "levels") levels(it->first, it->second, static_cast<std::size_t>(value));
+    else check(it->first, it->second, value);
+  }
+}
