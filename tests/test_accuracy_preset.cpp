@@ -91,7 +91,7 @@ TEST_CASE("the BD pilot's C_s is 2/3 for independent isotropic rods") {
   CHECK(p.independent == doctest::Approx(2.0 / 3.0).epsilon(0.01));  // 1 − ‖mean‖², mean ≈ I/3
 }
 
-TEST_CASE("bad targets and the SPH method are refused with the parameter named") {
+TEST_CASE("bad targets are refused with the parameter named") {
   const DoiModel model{4.0, Flow::shear(1.0)};
   for (const double bad : {0.0, -1e-2, 1.0, std::nan("")}) {
     CHECK_THROWS_WITH_AS(choose_resolution(Method::bd, model, 1.0, bad), doctest::Contains("target_rms_error"),
@@ -101,7 +101,6 @@ TEST_CASE("bad targets and the SPH method are refused with the parameter named")
   }
   for (const Method m : {Method::bd, Method::spectral})
     CHECK_THROWS_WITH_AS(choose_resolution(m, model, 0.0, 1e-2), doctest::Contains("t_end"), InvalidArgument);
-  CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, model, 1.0, 1e-2), doctest::Contains("method"), InvalidArgument);
   // At rest above the transition the seeds order along random directions: the pilot's A is in the
   // hundreds (≈ 280–300 at U = 6, t = 3 measured), far past the 100 at which the preset refuses.
   CHECK_THROWS_WITH_AS(choose_resolution(Method::bd, {6.0, Flow::rest()}, 3.0, 1e-2), doctest::Contains("flow"),

@@ -4,6 +4,7 @@
 // override it, and refuses what the models do not cover.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -49,8 +50,40 @@ TEST_CASE("--accuracy with --method bd chooses N and dt; an explicit --N overrid
   CHECK(summary()["parameters"]["N"].get<double>() == 2000.0);
 }
 
+TEST_CASE("--accuracy with --method sph fills N, H, kernel, widths, pilot, integrator, step and start") {
+  // Deterministic (Fibonacci start, no noise): the command's choice is the library's, exactly.
+  const kinsph::DoiModel model{4.0, kinsph::Flow::shear(1.0)};
+  const auto expected = kinsph::choose_resolution(kinsph::Method::sph, model, 0.5, 1e-2);
+  const auto r = run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 1e-2 --summary " + kScratch +
+                     "/s.json");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("accuracy 0.01: sph N = " + std::to_string(expected.sph.N) + ", ") == 0);
+  CHECK(kinsph_test::count_lines(r.out.substr(0, r.out.find('\n') + 1)) == 1);
+  auto j = summary();
+  CHECK(j["parameters"]["N"].get<double>() == static_cast<double>(expected.sph.N));
+  CHECK(j["parameters"]["H"].get<double>() == doctest::Approx(expected.sph.H).epsilon(1e-12));
+  CHECK(j["parameters"]["kernel"] == "wendland");
+  CHECK(j["parameters"]["width"] == "adaptive");
+  CHECK(j["parameters"]["pilot"] == "bingham");
+  CHECK(j["parameters"]["integrator"] == "heun");
+  CHECK(j["parameters"]["dt"] == "auto");
+  CHECK(j["parameters"]["init"] == "fibonacci");
+  CHECK(j["parameters"]["accuracy"].get<double>() == 1e-2);
+  CHECK(j["accuracy_predicted_rms_error"].get<double>() == doctest::Approx(expected.predicted_rms_error));
+  // An explicit --N stands, and the width follows it at the preset's neighbour count, 2NH² = 100;
+  // an explicit --kernel stands too.
+  REQUIRE(run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 1e-2 --N 600 --kernel cusp --quiet "
+              "--summary " + kScratch + "/s.json")
+              .status == 0);
+  j = summary();
+  CHECK(j["parameters"]["N"].get<double>() == 600.0);
+  CHECK(j["parameters"]["H"].get<double>() == doctest::Approx(std::sqrt(100.0 / 1200.0)).epsilon(1e-12));
+  CHECK(j["parameters"]["kernel"] == "cusp");
+}
+
 TEST_CASE("--accuracy is refused, in one line naming it, where no error model covers the run") {
-  for (const std::string args : {"--method sph --accuracy 1e-2", "--method spectral --accuracy 1e-7 --init nematic-z --U 6",
+  for (const std::string args : {"--method sph --accuracy 1e-3", "--method sph --accuracy 1e-2 --init nematic-z",
+                                 "--method spectral --accuracy 1e-7 --init nematic-z --U 6",
                                  "--method spectral --accuracy 2", "--method closure --accuracy 1e-2"}) {
     const auto r = run("run --t-end 0.1 --quiet " + args);
     INFO(args << ": " << r.err);

@@ -1,8 +1,10 @@
 // Measures the SPH preset's error model (solvers/accuracy/sph_resolution.hpp, docs/accuracy.md)
 // against the spectral oracle (L = 32, tol 1e-10).
 //   fit_sph_error_model levels N_max CASE...  the pilot's runs N = 250, 500, … ≤ N_max: each
-//       run's true RMS error, the difference d_k to the next run, the local rate of the d's and
-//       the estimate e_k = d_k/(1 − 2^(−p)) with its ratio to the true error;
+//       run's true RMS error, the difference d_k to the next run and, from the third run on, the
+//       preset's estimate of that run's error as if it were the finest pilot run (the last
+//       difference's rate, the clamped smallest rate p so far, e = d·2^(−p)/(1 − 2^(−p))) and
+//       the ratios of e and of e + sph_floor to the true error;
 //   fit_sph_error_model check E CASE...       the preset's choice at target E, its run's true
 //       error and the wall seconds of the pilot and of the run.
 // CASEs: the time-to-accuracy grid's flows (elongation, shear, planar, mixed: the fit) and the
@@ -74,15 +76,17 @@ void levels(const std::string& name, const Case& c, std::size_t N_max) {
   }
   std::vector<double> d;
   for (std::size_t k = 0; k + 1 < runs.size(); ++k) d.push_back(rms_uu_error(runs[k], runs[k + 1]));
+  double rate = 1.0;  // the preset's: the smallest rate of the differences so far, clamped
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const double error = rms_uu_error(runs[k], exact);
     std::printf("%-10s N=%-6zu %7.2fs  error=%.3e", name.c_str(), Ns[k], secs[k], error);
     if (k < d.size()) std::printf("  d=%.3e", d[k]);
-    if (k >= 1 && k < d.size()) {
-      const double local = std::log2(d[k - 1] / d[k]);
-      const double p = std::clamp(local, sph_min_rate, 1.0);
-      const double estimate = d[k] / (1 - std::pow(2.0, -p));
-      std::printf("  rate=%.2f  e=%.3e  e/error=%.2f", local, estimate, estimate / error);
+    if (k >= 2) {
+      const double local = std::log2(d[k - 2] / d[k - 1]);
+      rate = std::max(sph_min_rate, std::min(rate, local));
+      const double estimate = d[k - 1] * std::pow(2.0, -rate) / (1 - std::pow(2.0, -rate));
+      std::printf("  rate=%.2f p=%.2f  e=%.3e  e/error=%.2f  (e+floor)/error=%.2f", local, rate, estimate,
+                  estimate / error, (estimate + sph_floor) / error);
     }
     std::printf("\n");
     std::fflush(stdout);

@@ -31,47 +31,49 @@ SphOptions sph_preset_options(std::size_t N) {
 SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error) {
   if (!(target_rms_error >= sph_min_target && target_rms_error <= 0.5))
     throw_invalid("target_rms_error", target_rms_error,
-                  "[2e-3, 0.5] for the SPH method (below 2e-3 the error part that does not fall with N is "
-                  "of the target's size)");
+                  "[3e-3, 0.5] for the SPH method (below 3e-3 the error part that does not fall with N, "
+                  "up to 1e-3, takes most of the target)");
   if (!(t_end > 0 && t_end <= 1000)) throw_invalid("t_end", t_end, "(0, 1000]");
   const auto start = std::chrono::steady_clock::now();
-  const double planned = target_rms_error / sph_safety;
+  // What is left for the part that falls with N.
+  const double planned = target_rms_error / sph_safety - sph_floor;
   const auto run = [&](std::size_t N) {
     SphSolver solver(model, sph_preset_options(N));
     solver.on_warning = {};
     return sample_second_moments(solver, t_end);
   };
   std::vector<std::vector<Eigen::Matrix3d>> runs;
-  std::vector<double> differences;  // d_k between runs k and k + 1
-  std::size_t N = sph_pilot_start;
-  for (int k = 0; k < 3; ++k, N *= 2) runs.push_back(run(N));
+  std::size_t finest = sph_pilot_start;
+  runs.push_back(run(finest));
+  for (int k = 0; k < 2; ++k) runs.push_back(run(finest *= 2));
   for (;;) {
-    const std::size_t n = runs.size();
-    differences.resize(n - 1);
-    for (std::size_t k = 0; k + 1 < n; ++k) differences[k] = rms_uu_error(runs[k], runs[k + 1]);
-    const double d = differences[n - 2], d_before = differences[n - 3];
-    const double rate = std::clamp(std::log2(d_before / std::max(d, 1e-300)), sph_min_rate, 1.0);
-    const std::size_t finest = sph_pilot_start << (n - 1);
-    // The finest run's own error: the geometric tail after d, e(finest) = d·2^(−p)/(1 − 2^(−p)).
-    const double finest_error = d * std::pow(2.0, -rate) / (1 - std::pow(2.0, -rate));
+    std::vector<double> differences;  // between runs j and j + 1
+    for (std::size_t j = 0; j + 1 < runs.size(); ++j) differences.push_back(rms_uu_error(runs[j], runs[j + 1]));
+    double rate = 1.0;
+    for (std::size_t j = 1; j < differences.size(); ++j)
+      rate = std::min(rate, std::log2(differences[j - 1] / std::max(differences[j], 1e-300)));
+    rate = std::max(rate, sph_min_rate);
+    // The finest run's own error: the geometric tail after the last difference.
+    const double finest_error = differences.back() * std::pow(2.0, -rate) / (1 - std::pow(2.0, -rate));
     const double needed = static_cast<double>(finest) * std::pow(finest_error / planned, 1 / rate);
-    if (needed > static_cast<double>(sph_max_particles))
-      throw_invalid("target_rms_error", target_rms_error,
-                    "an error the SPH preset reaches with N <= " + std::to_string(sph_max_particles) +
-                        " on this flow (it estimates N = " + std::to_string(std::lround(needed)) +
-                        "; try a larger target)");
     // One doubling past the finest pilot run is extrapolated; beyond that the pilot goes on.
     if (needed <= 2.0 * static_cast<double>(finest)) {
       SphChoice c;
       const auto chosen = std::max(sph_pilot_start, static_cast<std::size_t>(std::ceil(needed)));
       c.options = sph_preset_options(chosen);
       c.rate = rate;
-      c.predicted_rms_error = finest_error * std::pow(static_cast<double>(finest) / chosen, rate);
+      c.predicted_rms_error =
+          finest_error * std::pow(static_cast<double>(finest) / static_cast<double>(chosen), rate) + sph_floor;
       c.pilot_largest_N = finest;
       c.pilot_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return c;
     }
-    runs.push_back(run(2 * finest));
+    if (2 * finest > sph_max_pilot)
+      throw_invalid("target_rms_error", target_rms_error,
+                    "an error the SPH preset reaches with N <= " + std::to_string(sph_max_particles) +
+                        " on this flow (its pilot to N = " + std::to_string(finest) + " estimates N = " +
+                        std::to_string(std::lround(needed)) + "; try a larger target)");
+    runs.push_back(run(finest *= 2));
   }
 }
 

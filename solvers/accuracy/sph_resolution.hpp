@@ -2,12 +2,14 @@
 // SPH's particle count for a target accuracy, from an a-posteriori pilot on the run's own flow
 // and t_end (docs/accuracy.md). One configuration (sph_preset_options): Wendland kernel,
 // adaptive widths from the Bingham pilot at a fixed neighbour count K = 2NH², Heun with the step
-// following the widths, Fibonacci start; its error is modelled as c·N^(−p) plus a part that
-// does not fall with N (the K-dependent floor). The pilot runs N₀, 2N₀, 4N₀, …; the difference
-// d_k = RMS_t ‖⟨uu⟩_{N_k} − ⟨uu⟩_{N_{k+1}}‖_F of consecutive runs estimates the error of N_k as
-// e_k = d_k/(1 − 2^(−p)) (the tail of the geometric series), with p the rate of the last two
-// differences, clamped to [sph_min_rate, 1] (conservative: a smaller p means a larger e_k and a
-// larger N). The run is planned for E/s, s = sph_safety.
+// following the widths (`--dt auto`), Fibonacci start. Its error is modelled as c·N^(−p) plus a
+// part f that does not fall with N. The pilot runs N₀, 2N₀, 4N₀, …; the difference
+// d_k = RMS_t ‖⟨uu⟩_{N_k} − ⟨uu⟩_{N_{k+1}}‖_F of consecutive runs sees only the first part, and
+// estimates it at the finest run N_{k+1} as d_k·2^(−p)/(1 − 2^(−p)) (the tail of the geometric
+// series), with p the smallest rate log₂(d_{j−1}/d_j) of the pilot, clamped to
+// [sph_min_rate, 1] (a smaller p gives a larger estimate and a larger N). f is not seen by the
+// pilot; sph_floor bounds it from the fit flows. The run is planned for
+// c·N^(−p) + sph_floor ≤ E/s, s = sph_safety, at most one doubling past the finest pilot run.
 #include <cstddef>
 
 #include "kinsph/solvers/solver.hpp"
@@ -18,19 +20,26 @@ namespace kinsph {
 inline constexpr double sph_preset_neighbours = 100;   // K = 2NH²
 inline constexpr std::size_t sph_pilot_start = 250;    // N₀
 inline constexpr double sph_min_rate = 0.5;
-inline constexpr double sph_safety = 2.0;
-/// Below this the part of the error that does not fall with N (docs/accuracy.md) is of the size
-/// of the target: no N of the configuration is trusted to reach it.
-inline constexpr double sph_min_target = 2e-3;
-inline constexpr std::size_t sph_max_particles = 16000;
+/// The part of the error that does not fall with N, largest on the fit flows: planar elongation
+/// U = 6 (9e-4 at N = 8000, the true error less the pilot's estimate; shear U = 4: 4.7e-4).
+inline constexpr double sph_floor = 1e-3;
+/// On the fit flows (estimate + floor)/true error ≥ 1.11 at every pilot level (docs/accuracy.md);
+/// 1.25 also covers a fall of the rate by 0.32 over the one extrapolated doubling (2^0.32 = 1.25).
+inline constexpr double sph_safety = 1.25;
+/// Below this the floor is more than half of E/s: the N the pilot asks for grows past what the
+/// fit measured (N = 8000).
+inline constexpr double sph_min_target = 3e-3;
+/// The pilot's largest run; the chosen N is at most twice it (the largest N the fit measured).
+inline constexpr std::size_t sph_max_pilot = 4000;
+inline constexpr std::size_t sph_max_particles = 2 * sph_max_pilot;
 
 /// The preset's configuration at N particles (H = min(π/4, sqrt(K/(2N)))).
 SphOptions sph_preset_options(std::size_t N);
 
 struct SphChoice {
   SphOptions options;
-  double predicted_rms_error = 0;  // e_k (N_k/N)^p at the chosen N (≤ E/s)
-  double rate = 0;                 // p
+  double predicted_rms_error = 0;  // c·N^(−p) + sph_floor at the chosen N (≤ E/s)
+  double rate = 0;                 // p, clamped
   std::size_t pilot_largest_N = 0; // the finest pilot run
   double pilot_seconds = 0;
 };

@@ -1,0 +1,81 @@
+// The SPH --accuracy preset (solvers/accuracy/sph_resolution.hpp): its configuration, its promise
+// on flows the model was NOT fitted to (the fit, bench/accuracy_model/fit_sph_error_model.cpp,
+// used the time-to-accuracy grid's uniaxial and planar elongation, shear U = 4 and a weak mixed
+// κ), and its refusals. docs/accuracy.md.
+#include <doctest/doctest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include "kinsph/core/errors.hpp"
+#include "kinsph/core/flow.hpp"
+#include "kinsph/solvers/accuracy/resolution.hpp"
+#include "kinsph/solvers/accuracy/sph_resolution.hpp"
+#include "kinsph/solvers/accuracy/uu_error.hpp"
+#include "kinsph/solvers/spectral/spectral_solver.hpp"
+#include "kinsph/solvers/sph/sph_solver.hpp"
+
+using namespace kinsph;
+
+TEST_CASE("the preset's configuration keeps K = 2NH² = 100 neighbours, widths capped at π/4") {
+  for (const std::size_t N : {250u, 1000u, 8000u}) {
+    const SphOptions o = sph_preset_options(N);
+    CHECK(2.0 * static_cast<double>(N) * o.H * o.H == doctest::Approx(sph_preset_neighbours).epsilon(1e-12));
+    CHECK(o.kernel == KernelKind::wendland);
+    CHECK(o.width == WidthMode::adaptive);
+    CHECK(o.pilot == PilotWidths::bingham);
+    CHECK(o.integrator == IntegratorKind::heun);
+    CHECK(o.auto_step);
+    CHECK(o.init == "fibonacci");
+    CHECK_NOTHROW(o.validate());
+  }
+  CHECK(sph_preset_options(50).H == doctest::Approx(std::numbers::pi / 4));  // sqrt(100/100) = 1 > π/4
+}
+
+TEST_CASE("targets and times outside the model's range are refused with the parameter and the range") {
+  const DoiModel model{4.0, Flow::shear(1.0)};
+  for (const double bad : {0.0, -1e-2, 1e-3, 2.9e-3, 0.6, std::nan("")}) {
+    CAPTURE(bad);
+    CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, model, 1.0, bad), doctest::Contains("target_rms_error"),
+                         InvalidArgument);
+    CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, model, 1.0, bad), doctest::Contains("[3e-3, 0.5]"),
+                         InvalidArgument);
+  }
+  for (const double bad : {0.0, -1.0, 2000.0})
+    CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, model, bad, 1e-2), doctest::Contains("t_end"),
+                         InvalidArgument);
+}
+
+TEST_CASE("the SPH preset's N meets 1e-2 and 5e-3 on held-out flows") {
+  // Held out: planar elongation at another U and rate than the fit's (U = 5, Pe = 2), and a strong
+  // mixed κ with strain and rotation about every axis (U = 5, ‖κ‖_F ≈ 15.7, rows −4 6 0 / −3 −2 8 /
+  // 0 −9 6). The runs are deterministic (Fibonacci start). The oracle: the spectral solver at
+  // L = 32, tol 1e-10 (⟨uu⟩ to ≲ 1e-9, docs/benchmarks.md), far below E.
+  Eigen::Matrix3d strong;
+  strong << -4, 6, 0, -3, -2, 8, 0, -9, 6;
+  struct HeldOut {
+    const char* name;
+    DoiModel model;
+    double t_end;
+  };
+  for (const HeldOut& f : {HeldOut{"planar U=5 Pe=2", {5.0, Flow::planar_elongation(2.0)}, 2.0},
+                           HeldOut{"mixed U=5 |k|=16", {5.0, Flow(strong)}, 2.0}}) {
+    SpectralSolver oracle_solver(f.model, SpectralOptions{32, 1e-10, "isotropic", 0.0});
+    const auto oracle = sample_second_moments(oracle_solver, f.t_end);
+    for (const double target : {1e-2, 5e-3}) {
+      const Resolution r = choose_resolution(Method::sph, f.model, f.t_end, target);
+      // The plan: the predicted error, floor included, is within E/s.
+      CHECK(r.predicted_rms_error <= target / sph_safety * (1 + 1e-12));
+      SphSolver sph(f.model, r.sph);
+      sph.on_warning = {};
+      const double error = rms_uu_error(sample_second_moments(sph, f.t_end), oracle);
+      std::printf("%s: %s -> measured %.3g\n", f.name, r.description.c_str(), error);
+      CAPTURE(f.name);
+      CAPTURE(target);
+      CHECK(error <= target);
+    }
+  }
+}
