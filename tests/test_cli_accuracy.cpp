@@ -81,6 +81,18 @@ TEST_CASE("--accuracy with --method sph fills N, H, kernel, widths, pilot, integ
   CHECK(j["parameters"]["kernel"] == "cusp");
 }
 
+TEST_CASE("compare --method sph --accuracy E runs the preset's choice and measures it within E") {
+  const auto r = run("compare --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 1e-2 --summary " + kScratch +
+                     "/s.json");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("accuracy 0.01: sph N = ") == 0);
+  const auto j = summary();
+  CHECK(j["parameters"]["pilot"] == "bingham");
+  CHECK(j["accuracy_predicted_rms_error"].get<double>() <= 1e-2);
+  // compare's RMS over the outputs every 0.1 from t = 0 is the preset's error measure.
+  CHECK(j["uu_error_rms"].get<double>() <= 1e-2);
+}
+
 TEST_CASE("--accuracy is refused, in one line naming it, where no error model covers the run") {
   for (const std::string args : {"--method sph --accuracy 1e-3", "--method sph --accuracy 1e-2 --init nematic-z",
                                  "--method spectral --accuracy 1e-7 --init nematic-z --U 6",

@@ -50,22 +50,26 @@ TEST_CASE("targets and times outside the model's range are refused with the para
 }
 
 TEST_CASE("the SPH preset's N meets 1e-2 and 5e-3 on held-out flows") {
-  // Held out: planar elongation at another U and rate than the fit's (U = 5, Pe = 2), and a strong
-  // mixed κ with strain and rotation about every axis (U = 5, ‖κ‖_F ≈ 15.7, rows −4 6 0 / −3 −2 8 /
-  // 0 −9 6). The runs are deterministic (Fibonacci start). The oracle: the spectral solver at
-  // L = 32, tol 1e-10 (⟨uu⟩ to ≲ 1e-9, docs/benchmarks.md), far below E.
+  // Held out: weak shear at another U and rate than the fit's (U = 2, Pe = 2), planar elongation
+  // at another U and rate (U = 5, Pe = 2), and a strong mixed κ with strain and rotation about
+  // every axis (U = 5, ‖κ‖_F ≈ 15.7, rows −4 6 0 / −3 −2 8 / 0 −9 6; at 1e-2 only: its pilot to
+  // N = 4000 for 5e-3 is the test's cost). The runs are deterministic (Fibonacci start). The
+  // oracle: the spectral solver at L = 32, tol 1e-10 (⟨uu⟩ to ≲ 1e-9, docs/benchmarks.md), far
+  // below E.
   Eigen::Matrix3d strong;
   strong << -4, 6, 0, -3, -2, 8, 0, -9, 6;
   struct HeldOut {
     const char* name;
     DoiModel model;
     double t_end;
+    std::vector<double> targets;
   };
-  for (const HeldOut& f : {HeldOut{"planar U=5 Pe=2", {5.0, Flow::planar_elongation(2.0)}, 2.0},
-                           HeldOut{"mixed U=5 |k|=16", {5.0, Flow(strong)}, 2.0}}) {
+  for (const HeldOut& f : {HeldOut{"shear U=2 Pe=2", {2.0, Flow::shear(2.0)}, 2.0, {1e-2, 5e-3}},
+                           HeldOut{"planar U=5 Pe=2", {5.0, Flow::planar_elongation(2.0)}, 2.0, {1e-2, 5e-3}},
+                           HeldOut{"mixed U=5 |k|=16", {5.0, Flow(strong)}, 2.0, {1e-2}}}) {
     SpectralSolver oracle_solver(f.model, SpectralOptions{32, 1e-10, "isotropic", 0.0});
     const auto oracle = sample_second_moments(oracle_solver, f.t_end);
-    for (const double target : {1e-2, 5e-3}) {
+    for (const double target : f.targets) {
       const Resolution r = choose_resolution(Method::sph, f.model, f.t_end, target);
       // The plan: the predicted error, floor included, is within E/s.
       CHECK(r.predicted_rms_error <= target / sph_safety * (1 + 1e-12));

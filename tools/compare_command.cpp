@@ -65,6 +65,11 @@ int compare_command(Options& o) {
   const double from = o.real("from");
   const double period_from = o.real("period-from");
   const DoiModel model = make_model(o);
+  double predicted = 0.0;
+  if (o.given("accuracy")) {
+    const std::string choice = apply_accuracy_preset(o, method, model, t_end, predicted);
+    if (!o.flag("quiet")) std::printf("%s\n", choice.c_str());
+  }
 
   // The oracle: same model and start; isotropic means exactly 1/(4π), nematic-* the exact
   // equilibrium (the particle methods sample the same distributions).
@@ -140,6 +145,7 @@ int compare_command(Options& o) {
     s.extra = {{"S_oracle_final", S_oracle_final}, {"S_error_max", eS.max},   {"S_error_rms", eS.rms},
                {"S_error_final", eS.final},         {"uu_error_max", eU.max}, {"uu_error_rms", eU.rms},
                {"uu_error_final", eU.final},        {"uu_xx_error_max", eX.max}, {"from", from}};
+    if (o.given("accuracy")) s.extra["accuracy_predicted_rms_error"] = predicted;
     if (oscillates) {
       s.extra["period"] = period;
       s.extra["period_oracle"] = period_oracle;
