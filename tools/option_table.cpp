@@ -72,7 +72,7 @@ std::vector<OptionSpec> make_table() {
       {"mean-field", kSph, "", choices(mean_field_names.allowed()), "moments of the Maier-Saupe field: kernel (Eq. 10) or particles", one_of(names_of(mean_field_names))},
       {"pilot", kSph, "", choices(pilot_names.allowed()), "pilot density of adaptive widths (--width adaptive only)", one_of(names_of(pilot_names))},
       {"closure", kClosure, "", choices(join(closure_names(), "|")), "closure of <uuuu> in the second-moment equation", one_of(closure_names()), kMethodCommands & ~kClosureErrorCommand},
-      {"accuracy", kSph | kSpectral | kBd, "", "a number in (0, 0.5] (bd: >= 1e-4; sph: >= 2e-3; isotropic start)",
+      {"accuracy", kSph | kSpectral | kBd, "", "a number in (0, 0.5] (bd: >= 1e-4; sph: >= 3e-3; isotropic start, fibonacci for sph)",
        "target RMS |d<uu>|_F over the run: picks N and dt (bd), L and tol (spectral) or N, H, kernel, widths and step (sph); explicit options override it", real_in(0, 0.5, Ends::open_low)},
 
       // The commands' own options.

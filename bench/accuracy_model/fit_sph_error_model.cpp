@@ -8,7 +8,8 @@
 //   fit_sph_error_model check E CASE...       the preset's choice at target E, its run's true
 //       error and the wall seconds of the pilot and of the run.
 // CASEs: the time-to-accuracy grid's flows (elongation, shear, planar, mixed: the fit) and the
-// held-out ones (shear2, shear6, planar5, mixed17).
+// held-out ones (shear2, shear6, planar5, mixed17) and strongly ordered fast shear (shear8, U = 8,
+// Pe = 21, where the model is not expected to hold).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -42,7 +43,8 @@ std::map<std::string, Case> cases() {
   return {{"elongation", {{7.5, Flow::elongation(2.0)}, 6.0}}, {"shear", {{4.0, Flow::shear(1.0)}, 10.0}},
           {"planar", {{6.0, Flow::planar_elongation(3.0)}, 6.0}}, {"mixed", {{3.0, Flow(mixed)}, 6.0}},
           {"shear2", {{2.0, Flow::shear(2.0)}, 4.0}},          {"shear6", {{6.0, Flow::shear(3.0)}, 4.0}},
-          {"planar5", {{5.0, Flow::planar_elongation(2.0)}, 4.0}}, {"mixed17", {{5.0, Flow(strong)}, 2.0}}};
+          {"planar5", {{5.0, Flow::planar_elongation(2.0)}, 4.0}}, {"mixed17", {{5.0, Flow(strong)}, 2.0}},
+          {"shear8", {{8.0, Flow::shear(21.0)}, 2.0}}};
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
