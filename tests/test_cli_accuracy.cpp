@@ -20,16 +20,21 @@ kinsph_test::CliResult run(const std::string& args) { return kinsph_test::run_ki
 
 nlohmann::json summary() { return nlohmann::json::parse(kinsph_test::slurp(kScratch + "/s.json")); }
 
+// `command` succeeds and its output starts with one line that begins with `choice`.
+void check_choice_line(const std::string& command, const std::string& choice) {
+  const auto r = run(command + " --summary " + kScratch + "/s.json");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find(choice) == 0);
+  CHECK(kinsph_test::count_lines(r.out.substr(0, r.out.find('\n') + 1)) == 1);
+}
+
 }  // namespace
 
 TEST_CASE("--accuracy with --method spectral runs the library's L and tol and records them") {
   const kinsph::DoiModel model{4.0, kinsph::Flow::shear(1.0)};
   const auto expected = kinsph::choose_resolution(kinsph::Method::spectral, model, 2.0, 1e-6);
-  const auto r = run("run --method spectral --flow shear --U 4 --Pe 1 --t-end 2 --accuracy 1e-6 --summary " + kScratch +
-                     "/s.json");
-  REQUIRE(r.status == 0);
-  CHECK(r.out.find("accuracy 1e-06: spectral L = ") == 0);
-  CHECK(kinsph_test::count_lines(r.out.substr(0, r.out.find('\n') + 1)) == 1);
+  check_choice_line("run --method spectral --flow shear --U 4 --Pe 1 --t-end 2 --accuracy 1e-6",
+                    "accuracy 1e-06: spectral L = ");
   const auto j = summary();
   CHECK(j["parameters"]["L"].get<double>() == expected.spectral.L);
   CHECK(j["parameters"]["accuracy"].get<double>() == 1e-6);
@@ -54,11 +59,8 @@ TEST_CASE("--accuracy with --method sph fills N, H, kernel, widths, pilot, integ
   // Deterministic (Fibonacci start, no noise): the command's choice is the library's, exactly.
   const kinsph::DoiModel model{4.0, kinsph::Flow::shear(1.0)};
   const auto expected = kinsph::choose_resolution(kinsph::Method::sph, model, 0.5, 1e-2);
-  const auto r = run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 1e-2 --summary " + kScratch +
-                     "/s.json");
-  REQUIRE(r.status == 0);
-  CHECK(r.out.find("accuracy 0.01: sph N = " + std::to_string(expected.sph.N) + ", ") == 0);
-  CHECK(kinsph_test::count_lines(r.out.substr(0, r.out.find('\n') + 1)) == 1);
+  check_choice_line("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 1e-2",
+                    "accuracy 0.01: sph N = " + std::to_string(expected.sph.N) + ", ");
   auto j = summary();
   CHECK(j["parameters"]["N"].get<double>() == static_cast<double>(expected.sph.N));
   CHECK(j["parameters"]["H"].get<double>() == doctest::Approx(expected.sph.H).epsilon(1e-12));
@@ -82,10 +84,7 @@ TEST_CASE("--accuracy with --method sph fills N, H, kernel, widths, pilot, integ
 }
 
 TEST_CASE("compare --method sph --accuracy E runs the preset's choice and measures it within E") {
-  const auto r = run("compare --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 1e-2 --summary " + kScratch +
-                     "/s.json");
-  REQUIRE(r.status == 0);
-  CHECK(r.out.find("accuracy 0.01: sph N = ") == 0);
+  check_choice_line("compare --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 1e-2", "accuracy 0.01: sph N = ");
   const auto j = summary();
   CHECK(j["parameters"]["pilot"] == "bingham");
   CHECK(j["accuracy_predicted_rms_error"].get<double>() <= 1e-2);

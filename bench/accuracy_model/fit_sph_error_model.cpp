@@ -72,7 +72,13 @@ void levels(const std::string& name, const Case& c, std::size_t N_max) {
   std::vector<double> secs;
   for (std::size_t N = sph_pilot_start; N <= N_max; N *= 2) {
     double s = 0;
-    runs.push_back(sph_run(c, N, s));
+    try {
+      runs.push_back(sph_run(c, N, s));
+    } catch (const RuntimeFailure& e) {  // the preset's pilot starts past such an N
+      std::printf("%-10s N=%-6zu failed: %s\n", name.c_str(), N, e.what());
+      if (runs.empty()) continue;
+      break;
+    }
     Ns.push_back(N);
     secs.push_back(s);
   }

@@ -48,11 +48,13 @@ Resolution choose_resolution(Method method, const DoiModel& model, double t_end,
       const SphChoice c = choose_sph_resolution(model, t_end, target_rms_error);
       r.sph = c.options;
       r.predicted_rms_error = c.predicted_rms_error;
+      const SphOptions& o = c.options;
       r.description = format(
-          "accuracy %g: sph N = %zu, H = %.3g, wendland, adaptive widths, bingham pilot, heun, dt auto x %g, "
-          "fibonacci start (predicted RMS <uu> error %.2g; pilot to N = %zu, rate %.2f, %.2f s)",
-          target_rms_error, c.options.N, c.options.H, c.options.step_safety, c.predicted_rms_error,
-          c.pilot_largest_N, c.rate, c.pilot_seconds);
+          "accuracy %g: sph N = %zu, H = %.3g, %s kernel, %s widths, %s pilot, %s, dt auto x %g, %s start "
+          "(predicted RMS <uu> error %.2g; pilot to N = %zu, rate %.2f, %.2f s)",
+          target_rms_error, o.N, o.H, to_string(o.kernel), to_string(o.width), to_string(o.pilot),
+          to_string(o.integrator), o.step_safety, o.init.c_str(), c.predicted_rms_error, c.pilot_largest_N, c.rate,
+          c.pilot_seconds);
       return r;
     }
   }

@@ -42,10 +42,33 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
     solver.on_warning = {};
     return sample_second_moments(solver, t_end);
   };
+  // A strong flow can blow up the coarsest runs (shear U = 8, Pe = 21 at N = 250: the first step
+  // moves a particle by more than π/2): the pilot then starts at the first N that runs, and the
+  // choice is never below it. A failure after that is the flow's, not the resolution's.
   std::vector<std::vector<Eigen::Matrix3d>> runs;
-  std::size_t finest = sph_pilot_start;
-  runs.push_back(run(finest));
-  for (int k = 0; k < 2; ++k) runs.push_back(run(finest *= 2));
+  std::size_t first = sph_pilot_start;
+  for (;; first *= 2) {
+    try {
+      runs.push_back(run(first));
+      break;
+    } catch (const RuntimeFailure& e) {
+      if (2 * first > sph_max_pilot)
+        throw_invalid("flow", model.flow.name(),
+                      "a flow the SPH preset's configuration runs at some N <= " + std::to_string(sph_max_pilot) +
+                          " (" + e.what() + ")");
+    }
+  }
+  std::size_t finest = first;
+  const auto refine = [&] {
+    try {
+      runs.push_back(run(finest *= 2));
+    } catch (const RuntimeFailure& e) {
+      throw_invalid("flow", model.flow.name(),
+                    "a flow the SPH preset's configuration runs at N = " + std::to_string(finest) + " (" + e.what() + ")");
+    }
+  };
+  refine();
+  refine();
   for (;;) {
     std::vector<double> differences;  // between runs j and j + 1
     for (std::size_t j = 0; j + 1 < runs.size(); ++j) differences.push_back(rms_uu_error(runs[j], runs[j + 1]));
@@ -59,7 +82,7 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
     // One doubling past the finest pilot run is extrapolated; beyond that the pilot goes on.
     if (needed <= 2.0 * static_cast<double>(finest)) {
       SphChoice c;
-      const auto chosen = std::max(sph_pilot_start, static_cast<std::size_t>(std::ceil(needed)));
+      const auto chosen = std::max(first, static_cast<std::size_t>(std::ceil(needed)));
       c.options = sph_preset_options(chosen);
       c.rate = rate;
       c.predicted_rms_error =
@@ -73,7 +96,7 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
                     "an error the SPH preset reaches with N <= " + std::to_string(sph_max_particles) +
                         " on this flow (its pilot to N = " + std::to_string(finest) + " estimates N = " +
                         std::to_string(std::lround(needed)) + "; try a larger target)");
-    runs.push_back(run(finest *= 2));
+    refine();
   }
 }
 

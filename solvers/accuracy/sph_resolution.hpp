@@ -45,7 +45,9 @@ struct SphChoice {
 };
 
 /// InvalidArgument("target_rms_error") unless E is finite in [sph_min_target, 0.5] and the N it
-/// needs is ≤ sph_max_particles; ("t_end") unless t_end is finite in (0, 1000].
+/// needs is ≤ sph_max_particles; ("t_end") unless t_end is finite in (0, 1000]; ("flow") if the
+/// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot, or at a larger N than
+/// one that ran.
 SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error);
 
 }  // namespace kinsph
