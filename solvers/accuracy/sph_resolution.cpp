@@ -79,17 +79,34 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
     // The finest run's own error: the geometric tail after the last difference.
     const double finest_error = differences.back() * std::pow(2.0, -rate) / (1 - std::pow(2.0, -rate));
     const double needed = static_cast<double>(finest) * std::pow(finest_error / planned, 1 / rate);
-    // One doubling past the finest pilot run is extrapolated; beyond that the pilot goes on.
-    if (needed <= 2.0 * static_cast<double>(finest)) {
+    const auto choice = [&](std::size_t N, double falling_part) {
       SphChoice c;
-      const auto chosen = std::max(first, static_cast<std::size_t>(std::ceil(needed)));
-      c.options = sph_preset_options(chosen);
+      c.options = sph_preset_options(N);
       c.rate = rate;
-      c.predicted_rms_error =
-          finest_error * std::pow(static_cast<double>(finest) / static_cast<double>(chosen), rate) + sph_floor;
+      c.predicted_rms_error = falling_part + sph_floor;
       c.pilot_largest_N = finest;
       c.pilot_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return c;
+    };
+    if (finest_error <= planned) {
+      // Within the pilot no rate is assumed: run j's error is at most d_j + d_{j+1} + … + e(finest)
+      // (the triangle inequality of the RMS norm), a bound that also holds where the coarse runs
+      // converge faster than p (which extrapolating back with p would under-estimate). Between
+      // the two levels around the plan, the bound is interpolated at its own rate.
+      std::vector<double> bound(runs.size(), finest_error);
+      for (std::size_t j = runs.size() - 1; j-- > 0;) bound[j] = differences[j] + bound[j + 1];
+      std::size_t j = 0;
+      while (bound[j] > planned) ++j;
+      if (j == 0) return choice(first, bound[0]);
+      const double N_lo = static_cast<double>(first << (j - 1));
+      const double local_rate = std::log2(bound[j - 1] / bound[j]);
+      const double N = std::min(2 * N_lo, std::ceil(N_lo * std::pow(bound[j - 1] / planned, 1 / local_rate)));
+      return choice(static_cast<std::size_t>(N), bound[j - 1] * std::pow(N_lo / N, local_rate));
+    }
+    // One doubling past the finest pilot run is extrapolated at p; beyond that the pilot goes on.
+    if (needed <= 2.0 * static_cast<double>(finest)) {
+      const double N = std::ceil(needed);
+      return choice(static_cast<std::size_t>(N), finest_error * std::pow(static_cast<double>(finest) / N, rate));
     }
     if (2 * finest > sph_max_pilot)
       throw_invalid("target_rms_error", target_rms_error,

@@ -9,7 +9,9 @@
 // series), with p the smallest rate log₂(d_{j−1}/d_j) of the pilot, clamped to
 // [sph_min_rate, 1] (a smaller p gives a larger estimate and a larger N). f is not seen by the
 // pilot; sph_floor bounds it from the fit flows. The run is planned for
-// c·N^(−p) + sph_floor ≤ E/s, s = sph_safety, at most one doubling past the finest pilot run.
+// (falling part) + sph_floor ≤ E/s, s = sph_safety: within the pilot's range from the bound
+// d_j + d_{j+1} + … + e(finest) on run j's error (no rate assumed), beyond it at p, at most one
+// doubling past the finest pilot run.
 #include <cstddef>
 
 #include "kinsph/solvers/solver.hpp"
@@ -38,7 +40,7 @@ SphOptions sph_preset_options(std::size_t N);
 
 struct SphChoice {
   SphOptions options;
-  double predicted_rms_error = 0;  // c·N^(−p) + sph_floor at the chosen N (≤ E/s)
+  double predicted_rms_error = 0;  // the falling part's bound or extrapolation + sph_floor (≤ E/s)
   double rate = 0;                 // p, clamped
   std::size_t pilot_largest_N = 0; // the finest pilot run
   double pilot_seconds = 0;
