@@ -52,9 +52,9 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
       runs.push_back(run(first));
       break;
     } catch (const RuntimeFailure& e) {
-      if (2 * first > sph_max_pilot)
+      if (4 * first >= sph_max_pilot)  // three runs from the start must fit under the pilot's cap
         throw_invalid("flow", model.flow.name(),
-                      "a flow the SPH preset's configuration runs at some N <= " + std::to_string(sph_max_pilot) +
+                      "a flow the SPH preset's configuration runs at some N <= " + std::to_string(sph_max_pilot / 4) +
                           " (" + e.what() + ")");
     }
   }

@@ -28,8 +28,8 @@ inline constexpr double sph_floor = 1e-3;
 /// On the fit flows (estimate + floor)/true error ≥ 1.11 at every pilot level (docs/accuracy.md);
 /// 1.25 also covers a fall of the rate by 0.32 over the one extrapolated doubling (2^0.32 = 1.25).
 inline constexpr double sph_safety = 1.25;
-/// Below this the floor is more than half of E/s: the N the pilot asks for grows past what the
-/// fit measured (N = 8000).
+/// At 3e-3 the falling part is planned for 1.4e-3 (E/s less the floor), which takes N = 1000–7500
+/// on the measured flows; below it the N asked for passes what the fit measured (N = 8000).
 inline constexpr double sph_min_target = 3e-3;
 /// The pilot's largest run; the chosen N is at most twice it (the largest N the fit measured).
 inline constexpr std::size_t sph_max_pilot = 4000;
@@ -48,8 +48,8 @@ struct SphChoice {
 
 /// InvalidArgument("target_rms_error") unless E is finite in [sph_min_target, 0.5] and the N it
 /// needs is ≤ sph_max_particles; ("t_end") unless t_end is finite in (0, 1000]; ("flow") if the
-/// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot, or at a larger N than
-/// one that ran.
+/// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot/4, or at a larger N
+/// than one that ran.
 SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error);
 
 }  // namespace kinsph
