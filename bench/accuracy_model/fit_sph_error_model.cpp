@@ -8,8 +8,8 @@
 //   fit_sph_error_model check E CASE...       the preset's choice at target E, its run's true
 //       error and the wall seconds of the pilot and of the run.
 // CASEs: the time-to-accuracy grid's flows (elongation, shear, planar, mixed: the fit) and the
-// held-out ones (shear2, shear6, planar5, mixed17) and strongly ordered fast shear (shear8, U = 8,
-// Pe = 21, where the model is not expected to hold).
+// held-out ones (shear2, shear6, planar5, mixed17) and strongly ordered fast shear (shear8 to t = 2,
+// shear8-t6 to t = 6: U = 8, Pe = 21).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -44,7 +44,7 @@ std::map<std::string, Case> cases() {
           {"planar", {{6.0, Flow::planar_elongation(3.0)}, 6.0}}, {"mixed", {{3.0, Flow(mixed)}, 6.0}},
           {"shear2", {{2.0, Flow::shear(2.0)}, 4.0}},          {"shear6", {{6.0, Flow::shear(3.0)}, 4.0}},
           {"planar5", {{5.0, Flow::planar_elongation(2.0)}, 4.0}}, {"mixed17", {{5.0, Flow(strong)}, 2.0}},
-          {"shear8", {{8.0, Flow::shear(21.0)}, 2.0}}};
+          {"shear8", {{8.0, Flow::shear(21.0)}, 2.0}}, {"shear8-t6", {{8.0, Flow::shear(21.0)}, 6.0}}};
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
