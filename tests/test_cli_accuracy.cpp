@@ -4,6 +4,7 @@
 // override it, and refuses what the models do not cover.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -19,16 +20,21 @@ kinsph_test::CliResult run(const std::string& args) { return kinsph_test::run_ki
 
 nlohmann::json summary() { return nlohmann::json::parse(kinsph_test::slurp(kScratch + "/s.json")); }
 
+// `command` succeeds and its output starts with one line that begins with `choice`.
+void check_choice_line(const std::string& command, const std::string& choice) {
+  const auto r = run(command + " --summary " + kScratch + "/s.json");
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find(choice) == 0);
+  CHECK(kinsph_test::count_lines(r.out.substr(0, r.out.find('\n') + 1)) == 1);
+}
+
 }  // namespace
 
 TEST_CASE("--accuracy with --method spectral runs the library's L and tol and records them") {
   const kinsph::DoiModel model{4.0, kinsph::Flow::shear(1.0)};
   const auto expected = kinsph::choose_resolution(kinsph::Method::spectral, model, 2.0, 1e-6);
-  const auto r = run("run --method spectral --flow shear --U 4 --Pe 1 --t-end 2 --accuracy 1e-6 --summary " + kScratch +
-                     "/s.json");
-  REQUIRE(r.status == 0);
-  CHECK(r.out.find("accuracy 1e-06: spectral L = ") == 0);
-  CHECK(kinsph_test::count_lines(r.out.substr(0, r.out.find('\n') + 1)) == 1);
+  check_choice_line("run --method spectral --flow shear --U 4 --Pe 1 --t-end 2 --accuracy 1e-6",
+                    "accuracy 1e-06: spectral L = ");
   const auto j = summary();
   CHECK(j["parameters"]["L"].get<double>() == expected.spectral.L);
   CHECK(j["parameters"]["accuracy"].get<double>() == 1e-6);
@@ -49,8 +55,46 @@ TEST_CASE("--accuracy with --method bd chooses N and dt; an explicit --N overrid
   CHECK(summary()["parameters"]["N"].get<double>() == 2000.0);
 }
 
+TEST_CASE("--accuracy with --method sph fills N, H, kernel, widths, pilot, integrator, step and start") {
+  // Deterministic (Fibonacci start, no noise): the command's choice is the library's, exactly.
+  const kinsph::DoiModel model{4.0, kinsph::Flow::shear(1.0)};
+  const auto expected = kinsph::choose_resolution(kinsph::Method::sph, model, 0.5, 1e-2);
+  check_choice_line("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 1e-2",
+                    "accuracy 0.01: sph N = " + std::to_string(expected.sph.N) + ", ");
+  auto j = summary();
+  CHECK(j["parameters"]["N"].get<double>() == static_cast<double>(expected.sph.N));
+  CHECK(j["parameters"]["H"].get<double>() == doctest::Approx(expected.sph.H).epsilon(1e-12));
+  CHECK(j["parameters"]["kernel"] == "wendland");
+  CHECK(j["parameters"]["width"] == "adaptive");
+  CHECK(j["parameters"]["pilot"] == "bingham");
+  CHECK(j["parameters"]["integrator"] == "heun");
+  CHECK(j["parameters"]["dt"] == "auto");
+  CHECK(j["parameters"]["init"] == "fibonacci");
+  CHECK(j["parameters"]["accuracy"].get<double>() == 1e-2);
+  CHECK(j["accuracy_predicted_rms_error"].get<double>() == doctest::Approx(expected.predicted_rms_error));
+  // An explicit --N stands, and the width follows it at the preset's neighbour count, 2NH² = 100;
+  // an explicit --kernel stands too.
+  REQUIRE(run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 1e-2 --N 600 --kernel cusp --quiet "
+              "--summary " + kScratch + "/s.json")
+              .status == 0);
+  j = summary();
+  CHECK(j["parameters"]["N"].get<double>() == 600.0);
+  CHECK(j["parameters"]["H"].get<double>() == doctest::Approx(std::sqrt(100.0 / 1200.0)).epsilon(1e-12));
+  CHECK(j["parameters"]["kernel"] == "cusp");
+}
+
+TEST_CASE("compare --method sph --accuracy E runs the preset's choice and measures it within E") {
+  check_choice_line("compare --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 1e-2", "accuracy 0.01: sph N = ");
+  const auto j = summary();
+  CHECK(j["parameters"]["pilot"] == "bingham");
+  CHECK(j["accuracy_predicted_rms_error"].get<double>() <= 1e-2);
+  // compare's RMS over the outputs every 0.1 from t = 0 is the preset's error measure.
+  CHECK(j["uu_error_rms"].get<double>() <= 1e-2);
+}
+
 TEST_CASE("--accuracy is refused, in one line naming it, where no error model covers the run") {
-  for (const std::string args : {"--method sph --accuracy 1e-2", "--method spectral --accuracy 1e-7 --init nematic-z --U 6",
+  for (const std::string args : {"--method sph --accuracy 1e-3", "--method sph --accuracy 1e-2 --init nematic-z",
+                                 "--method spectral --accuracy 1e-7 --init nematic-z --U 6",
                                  "--method spectral --accuracy 2", "--method closure --accuracy 1e-2"}) {
     const auto r = run("run --t-end 0.1 --quiet " + args);
     INFO(args << ": " << r.err);

@@ -5,6 +5,7 @@
 #include "kinsph/core/errors.hpp"
 #include "kinsph/solvers/accuracy/bd_resolution.hpp"
 #include "kinsph/solvers/accuracy/spectral_resolution.hpp"
+#include "kinsph/solvers/accuracy/sph_resolution.hpp"
 
 namespace kinsph {
 
@@ -43,9 +44,21 @@ Resolution choose_resolution(Method method, const DoiModel& model, double t_end,
           target_rms_error, c.options.L, c.options.tol, c.estimated_rms_error, c.pilot_seconds);
       return r;
     }
-    case Method::sph: break;
+    case Method::sph: {
+      const SphChoice c = choose_sph_resolution(model, t_end, target_rms_error);
+      r.sph = c.options;
+      r.predicted_rms_error = c.predicted_rms_error;
+      const SphOptions& o = c.options;
+      r.description = format(
+          "accuracy %g: sph N = %zu, H = %.3g, %s kernel, %s widths, %s pilot, %s, dt auto x %g, %s start "
+          "(predicted RMS <uu> error %.2g; pilot to N = %zu, rate %.2f, %.2f s)",
+          target_rms_error, o.N, o.H, to_string(o.kernel), to_string(o.width), to_string(o.pilot),
+          to_string(o.integrator), o.step_safety, o.init.c_str(), c.predicted_rms_error, c.pilot_largest_N, c.rate,
+          c.pilot_seconds);
+      return r;
+    }
   }
-  throw_invalid("method", "sph", "bd or spectral (the SPH error model is not part of the preset yet)");
+  throw_invalid("method", static_cast<int>(method), "sph, spectral or bd");
 }
 
 }  // namespace kinsph

@@ -1,0 +1,120 @@
+#include "kinsph/solvers/accuracy/sph_resolution.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "kinsph/core/errors.hpp"
+#include "kinsph/solvers/accuracy/uu_error.hpp"
+#include "kinsph/solvers/sph/sph_solver.hpp"
+
+namespace kinsph {
+
+SphOptions sph_preset_options(std::size_t N) {
+  SphOptions o;
+  o.N = N;
+  o.H = std::min(std::numbers::pi / 4, std::sqrt(sph_preset_neighbours / (2.0 * static_cast<double>(N))));
+  o.width = WidthMode::adaptive;
+  o.pilot = PilotWidths::bingham;
+  o.kernel = KernelKind::wendland;
+  o.integrator = IntegratorKind::heun;
+  // `kinsph run --dt auto`: the default share of the stable step, before every step. Its
+  // O(dt²) error at dt ∝ h² falls with N as the smoothing error does, so the pilot measures it.
+  o.auto_step = true;
+  o.init = "fibonacci";  // the deterministic isotropic start: no sampling noise in ⟨uu⟩(0)
+  return o;
+}
+
+SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error) {
+  if (!(target_rms_error >= sph_min_target && target_rms_error <= 0.5))
+    throw_invalid("target_rms_error", target_rms_error,
+                  "[3e-3, 0.5] for the SPH method (below 3e-3 the error part that does not fall with N, "
+                  "up to 1e-3, takes most of the target)");
+  if (!(t_end > 0 && t_end <= 1000)) throw_invalid("t_end", t_end, "(0, 1000]");
+  const auto start = std::chrono::steady_clock::now();
+  // What is left for the part that falls with N.
+  const double planned = target_rms_error / sph_safety - sph_floor;
+  const auto run = [&](std::size_t N) {
+    SphSolver solver(model, sph_preset_options(N));
+    solver.on_warning = {};
+    return sample_second_moments(solver, t_end);
+  };
+  // A strong flow can blow up the coarsest runs (shear U = 8, Pe = 21 at N = 250: the first step
+  // moves a particle by more than π/2): the pilot then starts at the first N that runs, and the
+  // choice is never below it. A failure after that is the flow's, not the resolution's.
+  std::vector<std::vector<Eigen::Matrix3d>> runs;
+  std::size_t first = sph_pilot_start;
+  for (;; first *= 2) {
+    try {
+      runs.push_back(run(first));
+      break;
+    } catch (const RuntimeFailure& e) {
+      if (4 * first >= sph_max_pilot)  // three runs from the start must fit under the pilot's cap
+        throw_invalid("flow", model.flow.name(),
+                      "a flow the SPH preset's configuration runs at some N <= " + std::to_string(sph_max_pilot / 4) +
+                          " (" + e.what() + ")");
+    }
+  }
+  std::size_t finest = first;
+  const auto refine = [&] {
+    try {
+      runs.push_back(run(finest *= 2));
+    } catch (const RuntimeFailure& e) {
+      throw_invalid("flow", model.flow.name(),
+                    "a flow the SPH preset's configuration runs at N = " + std::to_string(finest) + " (" + e.what() + ")");
+    }
+  };
+  refine();
+  refine();
+  for (;;) {
+    std::vector<double> differences;  // between runs j and j + 1
+    for (std::size_t j = 0; j + 1 < runs.size(); ++j) differences.push_back(rms_uu_error(runs[j], runs[j + 1]));
+    double rate = 1.0;
+    for (std::size_t j = 1; j < differences.size(); ++j)
+      rate = std::min(rate, std::log2(differences[j - 1] / std::max(differences[j], 1e-300)));
+    rate = std::max(rate, sph_min_rate);
+    // The finest run's own error: the geometric tail after the last difference.
+    const double finest_error = differences.back() * std::pow(2.0, -rate) / (1 - std::pow(2.0, -rate));
+    const double needed = static_cast<double>(finest) * std::pow(finest_error / planned, 1 / rate);
+    const auto choice = [&](std::size_t N, double falling_part) {
+      SphChoice c;
+      c.options = sph_preset_options(N);
+      c.rate = rate;
+      c.predicted_rms_error = falling_part + sph_floor;
+      c.pilot_largest_N = finest;
+      c.pilot_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return c;
+    };
+    if (finest_error <= planned) {
+      // Within the pilot no rate is assumed: run j's error is at most d_j + d_{j+1} + … + e(finest)
+      // (the triangle inequality of the RMS norm), a bound that also holds where the coarse runs
+      // converge faster than p (which extrapolating back with p would under-estimate). Between
+      // the two levels around the plan, the bound is interpolated at its own rate.
+      std::vector<double> bound(runs.size(), finest_error);
+      for (std::size_t j = runs.size() - 1; j-- > 0;) bound[j] = differences[j] + bound[j + 1];
+      std::size_t j = 0;
+      while (bound[j] > planned) ++j;
+      if (j == 0) return choice(first, bound[0]);
+      const double N_lo = static_cast<double>(first << (j - 1));
+      const double local_rate = std::log2(bound[j - 1] / bound[j]);
+      const double N = std::min(2 * N_lo, std::ceil(N_lo * std::pow(bound[j - 1] / planned, 1 / local_rate)));
+      return choice(static_cast<std::size_t>(N), bound[j - 1] * std::pow(N_lo / N, local_rate));
+    }
+    // One doubling past the finest pilot run is extrapolated at p; beyond that the pilot goes on.
+    if (needed <= 2.0 * static_cast<double>(finest)) {
+      const double N = std::ceil(needed);
+      return choice(static_cast<std::size_t>(N), finest_error * std::pow(static_cast<double>(finest) / N, rate));
+    }
+    if (2 * finest > sph_max_pilot)
+      throw_invalid("target_rms_error", target_rms_error,
+                    "an error the SPH preset reaches with N <= " + std::to_string(sph_max_particles) +
+                        " on this flow (its pilot to N = " + std::to_string(finest) + " estimates N = " +
+                        std::to_string(std::lround(needed)) + "; try a larger target)");
+    refine();
+  }
+}
+
+}  // namespace kinsph

@@ -1,0 +1,55 @@
+#pragma once
+// SPH's particle count for a target accuracy, from an a-posteriori pilot on the run's own flow
+// and t_end (docs/accuracy.md). One configuration (sph_preset_options): Wendland kernel,
+// adaptive widths from the Bingham pilot at a fixed neighbour count K = 2NH², Heun with the step
+// following the widths (`--dt auto`), Fibonacci start. Its error is modelled as c·N^(−p) plus a
+// part f that does not fall with N. The pilot runs N₀, 2N₀, 4N₀, …; the difference
+// d_k = RMS_t ‖⟨uu⟩_{N_k} − ⟨uu⟩_{N_{k+1}}‖_F of consecutive runs sees only the first part, and
+// estimates it at the finest run N_{k+1} as d_k·2^(−p)/(1 − 2^(−p)) (the tail of the geometric
+// series), with p the smallest rate log₂(d_{j−1}/d_j) of the pilot, clamped to
+// [sph_min_rate, 1] (a smaller p gives a larger estimate and a larger N). f is not seen by the
+// pilot; sph_floor bounds it from the fit flows. The run is planned for
+// (falling part) + sph_floor ≤ E/s, s = sph_safety: within the pilot's range from the bound
+// d_j + d_{j+1} + … + e(finest) on run j's error (no rate assumed), beyond it at p, at most one
+// doubling past the finest pilot run.
+#include <cstddef>
+
+#include "kinsph/solvers/solver.hpp"
+#include "kinsph/solvers/sph/sph_options.hpp"
+
+namespace kinsph {
+
+inline constexpr double sph_preset_neighbours = 100;   // K = 2NH²
+inline constexpr std::size_t sph_pilot_start = 250;    // N₀
+inline constexpr double sph_min_rate = 0.5;
+/// The part of the error that does not fall with N, largest on the fit flows: planar elongation
+/// U = 6 (9e-4 at N = 8000, the true error less the pilot's estimate; shear U = 4: 4.7e-4).
+inline constexpr double sph_floor = 1e-3;
+/// On the fit flows (estimate + floor)/true error ≥ 1.11 at every pilot level (docs/accuracy.md);
+/// 1.25 also covers a fall of the rate by 0.32 over the one extrapolated doubling (2^0.32 = 1.25).
+inline constexpr double sph_safety = 1.25;
+/// At 3e-3 the falling part is planned for 1.4e-3 (E/s less the floor), which takes N = 1000–7500
+/// on the measured flows; below it the N asked for passes what the fit measured (N = 8000).
+inline constexpr double sph_min_target = 3e-3;
+/// The pilot's largest run; the chosen N is at most twice it (the largest N the fit measured).
+inline constexpr std::size_t sph_max_pilot = 4000;
+inline constexpr std::size_t sph_max_particles = 2 * sph_max_pilot;
+
+/// The preset's configuration at N particles (H = min(π/4, sqrt(K/(2N)))).
+SphOptions sph_preset_options(std::size_t N);
+
+struct SphChoice {
+  SphOptions options;
+  double predicted_rms_error = 0;  // the falling part's bound or extrapolation + sph_floor (≤ E/s)
+  double rate = 0;                 // p, clamped
+  std::size_t pilot_largest_N = 0; // the finest pilot run
+  double pilot_seconds = 0;
+};
+
+/// InvalidArgument("target_rms_error") unless E is finite in [sph_min_target, 0.5] and the N it
+/// needs is ≤ sph_max_particles; ("t_end") unless t_end is finite in (0, 1000]; ("flow") if the
+/// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot/4, or at a larger N
+/// than one that ran.
+SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error);
+
+}  // namespace kinsph
