@@ -52,6 +52,7 @@ void figure_7(FigureContext& ctx);                    // ψ(θ), U 8, Pe 0.2
 void figure_8(FigureContext& ctx);                    // shear U 4, Pe 1: N and H separately
 void figure_9(FigureContext& ctx);                    // shear U 4, Pe 1: H ∝ empirical law
 void figure_10_11(FigureContext& ctx, bool fixed, bool adaptive);  // shear U 8, Pe 21
+void figure_11_converged(FigureContext& ctx);         // Fig. 11's case: Wendland, Bingham pilot, (N, 2N) pair
 void figure_12(FigureContext& ctx);                   // shear U 8, Pe 100
 
 }  // namespace kinsph::cli

@@ -250,6 +250,8 @@ void figure_10_11(FigureContext& ctx, bool fixed, bool adaptive) {
       }
     }
   }
+  // The paper's configuration does not reach 3% (docs/reproduction.md); this one does.
+  if (adaptive) figure_11_converged(ctx);
   if (!(fixed && adaptive)) return;
   std::vector<double> counts;
   for (std::size_t N : Ns) counts.push_back(static_cast<double>(N));
