@@ -1,9 +1,11 @@
 // Fig. 11's case (shear, U = 8, Pe = 21) with a configuration that converges to the oracle: the
 // Wendland kernel, adaptive widths from the Bingham pilot (h ∝ ψ^(−1/4)), the step following the
 // widths, RK4, Fibonacci start, at a fixed neighbour count, and an (N, 2N) pair extrapolated in
-// 1/N. docs/reproduction.md ("Fig. 11 with the new SPH options") has the grid this was chosen
+// 1/N. docs/reproduction.md ("Fig. 11 at 3 %") has the grid this was chosen
 // from: the single runs' error falls with N (21.6, 15.8, 10.4, 6.1 % at N = 1000 … 8000) and the
-// pairs' (10.4, 6.3, 2.8 %), the only configuration there that reaches 3 %.
+// pairs' (10.4, 6.3, 2.8–3.1 %), the only configuration there that comes to 3 %. The runs amplify a
+// relative change of 4e-6 in H into ~3e-4 in <uu>_xx by t = 8, so whether the pair passes the gate
+// (3.14 % at the exact H, 2.8 % at H to six digits) lies within that spread.
 #include <cmath>
 #include <string>
 
@@ -91,7 +93,7 @@ void figure_11_converged(FigureContext& ctx) {
                 {oracle.t, quantity_series(runs[0], Quantity::uu_xx), quantity_series(runs[1], Quantity::uu_xx),
                  quantity_series(extrapolated, Quantity::uu_xx), quantity_series(oracle, Quantity::uu_xx)});
   LinePlot plot{"fig11_converged.csv", "fig11_converged.png",
-                "Fig. 11 case, converged: Wendland, Bingham pilot, 100 neighbours, RK4 (U = 8, Pe = 21)",
+                "Fig. 11 case: Wendland, Bingham pilot, 100 neighbours, RK4, an (N, 2N) pair (U = 8, Pe = 21)",
                 "t  (D_r t)", "<uu>_{xx}",
                 {{"SPH, N = " + coarse, 2, simulation_style(4)},
                  {"SPH, N = " + fine, 3, simulation_style(1)},
