@@ -3,9 +3,9 @@
 // widths, RK4, Fibonacci start, at a fixed neighbour count, and an (N, 2N) pair extrapolated in
 // 1/N. docs/reproduction.md ("Fig. 11 at 3 %") has the grid this was chosen
 // from: the single runs' error falls with N (21.6, 15.8, 10.4, 6.1 % at N = 1000 … 8000) and the
-// pairs' (10.4, 6.3, 2.8–3.1 %), the only configuration there that comes to 3 %. The runs amplify a
+// pairs' (10.4, 6.3, 2.8–3.2 %), the only configuration there that comes to 3 %. The runs amplify a
 // relative change of 4e-6 in H into ~3e-4 in <uu>_xx by t = 8, so whether the pair passes the gate
-// (3.14 % at the exact H, 2.8 % at H to six digits) lies within that spread.
+// (3.14 % at the exact H, 2.8 % and 3.18 % at H to six and five digits) lies within that spread.
 #include <cmath>
 #include <string>
 
