@@ -88,7 +88,7 @@ if [[ "${SKIP_TTA:-0}" != 1 ]]; then
   mkdir -p "$tta"
   OMP_WAIT_POLICY=${TTA_OMP_WAIT_POLICY:-passive} "$build/bench/time_to_accuracy/time_to_accuracy" \
     --out "$tta" --threads 2 \
-    ${TTA_GRID:---case all --sph-N 500,1000,2000 --sph-neighbours 100 --sph-integrators heun \
+    ${TTA_GRID:---case all --sph-N 500,1000,2000 --sph-neighbours 100 --sph-integrators euler,heun \
       --sph-dt-fraction 0.5 --sph-step auto --sph-init fibonacci --sph-richardson 2 \
       --sph-configs wendland:fixed:lagged:100/200,wendland:adaptive:bingham:100 \
       --bd-N 100000,1000000 --bd-dt 0.005 --spectral-L 8,12,16 --levels 1e-2,3e-3,1e-3,3e-4} \

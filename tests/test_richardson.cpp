@@ -59,16 +59,19 @@ TEST_CASE("richardson: SPH with fixed Wendland widths at 100 neighbours: error �
   so.tol = 1e-10;
   SpectralSolver oracle_solver(model, so);
   const auto oracle = sample_second_moments(oracle_solver, t_end);
-  auto sph = [&](std::size_t N) {
+  auto options = [&](std::size_t N, IntegratorKind integrator) {
     SphOptions o;
     o.N = N;
     o.H = std::sqrt(neighbours / (2.0 * static_cast<double>(N)));
     o.kernel = KernelKind::wendland;
     o.width = WidthMode::fixed;
-    o.integrator = IntegratorKind::heun;
+    o.integrator = integrator;
     o.init = "fibonacci";
     o.dt = 0.5 * SphSolver(model, o).stable_step();
-    SphSolver s(model, o);
+    return o;
+  };
+  auto sph = [&](std::size_t N, IntegratorKind integrator = IntegratorKind::heun) {
+    SphSolver s(model, options(N, integrator));
     s.on_warning = {};
     return sample_second_moments(s, t_end);
   };
@@ -81,4 +84,24 @@ TEST_CASE("richardson: SPH with fixed Wendland widths at 100 neighbours: error �
   // What is left after the cancellation is that next order and the neighbour-count part, both
   // far below the H² bias: at most a quarter of the fine run's error (measured: a sixth).
   CHECK(e_x < 0.25 * e_fine);
+
+  // Euler at the same step: its O(dt) error is ∝ H² too where the stable step is (fixed widths:
+  // c_K/H² dominates the drift's rate at large N), so it is one more c/N term that the pair
+  // removes with the kernel bias — the cheapest extrapolated run (one evaluation per step;
+  // docs/benchmarks.md). Its time error, Euler − Heun (Heun's own is O(dt²)), must be ∝ dt:
+  // the ratio of the two N's time errors is that of their steps up to the next order, O(r·dt)
+  // relative with r ≈ 3 the flow's rate (‖κ‖, U) and dt = 0.033–0.065, i.e. 10–20 %: within 25 %
+  // (measured 1.65 against 2). And the pair must cut the fine run's error at least in half
+  // (measured 3.2×; what is left is the next order, O(H²) relative as above, and the time
+  // error's own O(dt²)).
+  const double dt_coarse = options(300, IntegratorKind::euler).dt, dt_fine = options(600, IntegratorKind::euler).dt;
+  const auto euler_coarse = sph(300, IntegratorKind::euler), euler_fine = sph(600, IntegratorKind::euler);
+  const double time_error_coarse = rms_uu_error(euler_coarse, coarse), time_error_fine = rms_uu_error(euler_fine, fine);
+  const double e_euler_fine = rms_uu_error(euler_fine, oracle);
+  const double e_euler_x = rms_uu_error(richardson_extrapolate(euler_coarse, 300, euler_fine, 600), oracle);
+  MESSAGE("Euler: time error N = 300 " << time_error_coarse << ", N = 600 " << time_error_fine << "; RMS error N = 600 "
+                                       << e_euler_fine << ", extrapolated " << e_euler_x);
+  MESSAGE("steps: N = 300 " << dt_coarse << ", N = 600 " << dt_fine);
+  CHECK(std::abs((time_error_coarse / time_error_fine) / (dt_coarse / dt_fine) - 1.0) < 0.25);
+  CHECK(e_euler_x < 0.5 * e_euler_fine);
 }
