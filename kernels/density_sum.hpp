@@ -170,6 +170,47 @@ void query_group_sum(const Search& search, pair_sums::RangeFunction sum_range,
   }
   if (n > 0) sum_group(src, merged[(group - 1) % 2], n, u, out);
 }
+
+/// The tangent gradient Σ g (v − (u·v)u) = −T + (R/2) u of a query at u (pair_sums.hpp).
+inline void tangent_gradient(const pair_sums::Sums& s, double ux, double uy, double uz, double& gx, double& gy,
+                             double& gz) noexcept {
+  gx = 0.5 * s.radial * ux - s.tx;
+  gy = 0.5 * s.radial * uy - s.ty;
+  gz = 0.5 * s.radial * uz - s.tz;
+}
+
+/// Queries k = 0 … n−1 (at_query(k, ux, uy, uz) gives k's point) in fixed groups of
+/// pair_sums::group_size consecutive k that share one pass 1 and one gather (pair_sums.hpp;
+/// AVX-512 and AVX2); the last, short group, or a set without groups, takes each query alone.
+/// The grouping depends on k alone, never on the thread. Dynamic chunks: neighbour counts vary a
+/// lot across a nematic state. write(k, sums) returns the query's pairs; integer pair counts make
+/// the only cross-thread reduction order-independent.
+template <class Search, class AtQuery, class Write>
+std::uint64_t sum_in_groups(const Search& search, pair_sums::RangeFunction sum_range,
+                            pair_sums::GroupRangeFunction sum_group, const pair_sums::Sources& src, std::ptrdiff_t n,
+                            AtQuery at_query, Write write) {
+  constexpr auto group = static_cast<std::ptrdiff_t>(pair_sums::group_size);
+  const std::ptrdiff_t groups = (n + group - 1) / group;
+  std::uint64_t pairs = 0;
+#pragma omp parallel for schedule(dynamic, 8) reduction(+ : pairs)
+  for (std::ptrdiff_t m = 0; m < groups; ++m) {
+    const std::ptrdiff_t first = group * m;
+    if (first + group > n || sum_group == nullptr) {
+      for (std::ptrdiff_t k = first; k < std::min(first + group, n); ++k) {
+        double ux, uy, uz;
+        at_query(k, ux, uy, uz);
+        pairs += write(k, query_sum(search, sum_range, src, ux, uy, uz));
+      }
+      continue;
+    }
+    double u[3 * pair_sums::group_size];
+    for (std::ptrdiff_t q = 0; q < group; ++q) at_query(first + q, u[3 * q], u[3 * q + 1], u[3 * q + 2]);
+    pair_sums::Sums s[pair_sums::group_size];
+    query_group_sum(search, sum_range, sum_group, src, u, s);
+    for (std::ptrdiff_t q = 0; q < group; ++q) pairs += write(first + q, s[q]);
+  }
+  return pairs;
+}
 }  // namespace density_detail
 
 template <bool Gradient, class Search>
@@ -187,40 +228,16 @@ std::uint64_t DensityEstimator::run_at_particles(const Search& search, ParticleS
   double* gx = store.gx.data();
   double* gy = store.gy.data();
   double* gz = store.gz.data();
-  std::uint64_t pairs = 0;
-  auto write = [&](std::ptrdiff_t i, const pair_sums::Sums& s) {
-    psi[i] = s.psi;
-    if constexpr (Gradient) {
-      // Σ g (v − (u·v)u) = −T + (R/2) u   (pair_sums.hpp).
-      gx[i] = 0.5 * s.radial * x[i] - s.tx;
-      gy[i] = 0.5 * s.radial * y[i] - s.ty;
-      gz[i] = 0.5 * s.radial * z[i] - s.tz;
-    }
-    return static_cast<std::uint64_t>(s.pairs);
-  };
-  // Queries go in fixed groups of pair_sums::group_size consecutive indices — store neighbours,
-  // so after a search's build mostly of one or two cells — that share one pass 1 and one gather
-  // (pair_sums.hpp; AVX-512 and AVX2). The grouping depends on the index alone, never on the thread.
-  // Dynamic chunks: neighbour counts vary a lot across a nematic state. Integer pair counts make
-  // the only cross-thread reduction order-independent.
-  constexpr auto group = static_cast<std::ptrdiff_t>(pair_sums::group_size);
-  const std::ptrdiff_t groups = (n + group - 1) / group;
-#pragma omp parallel for schedule(dynamic, 8) reduction(+ : pairs)
-  for (std::ptrdiff_t m = 0; m < groups; ++m) {
-    const std::ptrdiff_t first = group * m;
-    if (first + group > n || sum_group == nullptr) {  // the last, short group; or a set without groups
-      for (std::ptrdiff_t k = first; k < std::min(first + group, n); ++k)
-        pairs += write(k, density_detail::query_sum(search, sum_range, src, x[k], y[k], z[k]));
-      continue;
-    }
-    double u[3 * pair_sums::group_size];
-    for (std::ptrdiff_t q = 0; q < group; ++q)
-      u[3 * q] = x[first + q], u[3 * q + 1] = y[first + q], u[3 * q + 2] = z[first + q];
-    pair_sums::Sums s[pair_sums::group_size];
-    density_detail::query_group_sum(search, sum_range, sum_group, src, u, s);
-    for (std::ptrdiff_t q = 0; q < group; ++q) pairs += write(first + q, s[q]);
-  }
-  return pairs;
+  // The groups are consecutive store slots — store neighbours, so after a search's build mostly
+  // of one or two cells.
+  return density_detail::sum_in_groups(
+      search, sum_range, sum_group, src, n,
+      [&](std::ptrdiff_t k, double& ux, double& uy, double& uz) { ux = x[k], uy = y[k], uz = z[k]; },
+      [&](std::ptrdiff_t i, const pair_sums::Sums& s) {
+        psi[i] = s.psi;
+        if constexpr (Gradient) density_detail::tangent_gradient(s, x[i], y[i], z[i], gx[i], gy[i], gz[i]);
+        return static_cast<std::uint64_t>(s.pairs);
+      });
 }
 
 template <bool Gradient, class Search>
@@ -248,41 +265,25 @@ std::uint64_t DensityEstimator::run_at_points(const Search& search, const Partic
     out[i] = s.psi;
     if constexpr (Gradient) {
       const Eigen::Vector3d& u = points[i];
-      // Σ g (v − (u·v)u) = −T + (R/2) u   (pair_sums.hpp).
-      gradient[i] = Eigen::Vector3d(0.5 * s.radial * u.x() - s.tx, 0.5 * s.radial * u.y() - s.ty,
-                                    0.5 * s.radial * u.z() - s.tz);
+      density_detail::tangent_gradient(s, u.x(), u.y(), u.z(), gradient[i].x(), gradient[i].y(), gradient[i].z());
     }
     return static_cast<std::uint64_t>(s.pairs);
   };
-  constexpr auto group = static_cast<std::ptrdiff_t>(pair_sums::group_size);
-  std::uint64_t pairs = 0;
-  if (n < group) {  // no group: no order to find, no thread team to start (each costs about a query)
+  if (n < static_cast<std::ptrdiff_t>(pair_sums::group_size)) {
+    // No group: no order to find, no thread team to start (each costs about a query).
+    std::uint64_t pairs = 0;
     for (std::size_t i = 0; i < points.size(); ++i)
       pairs += write(i, density_detail::query_sum(search, sum_range, src, points[i].x(), points[i].y(), points[i].z()));
     return pairs;
   }
   const std::vector<std::uint32_t> order = locality_order(points);
-  const std::ptrdiff_t groups = (n + group - 1) / group;
-#pragma omp parallel for schedule(dynamic, 8) reduction(+ : pairs)
-  for (std::ptrdiff_t m = 0; m < groups; ++m) {
-    const std::ptrdiff_t first = group * m;
-    if (first + group > n || sum_group == nullptr) {
-      for (std::ptrdiff_t k = first; k < std::min(first + group, n); ++k) {
+  return density_detail::sum_in_groups(
+      search, sum_range, sum_group, src, n,
+      [&](std::ptrdiff_t k, double& ux, double& uy, double& uz) {
         const Eigen::Vector3d& u = points[order[k]];
-        pairs += write(order[k], density_detail::query_sum(search, sum_range, src, u.x(), u.y(), u.z()));
-      }
-      continue;
-    }
-    double u[3 * pair_sums::group_size];
-    for (std::ptrdiff_t q = 0; q < group; ++q) {
-      const Eigen::Vector3d& p = points[order[first + q]];
-      u[3 * q] = p.x(), u[3 * q + 1] = p.y(), u[3 * q + 2] = p.z();
-    }
-    pair_sums::Sums s[pair_sums::group_size];
-    density_detail::query_group_sum(search, sum_range, sum_group, src, u, s);
-    for (std::ptrdiff_t q = 0; q < group; ++q) pairs += write(order[first + q], s[q]);
-  }
-  return pairs;
+        ux = u.x(), uy = u.y(), uz = u.z();
+      },
+      [&](std::ptrdiff_t k, const pair_sums::Sums& s) { return write(order[k], s); });
 }
 
 template <class Search>
