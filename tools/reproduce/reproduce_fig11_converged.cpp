@@ -6,10 +6,11 @@
 // pairs' (10.4, 6.3, 2.8–3.2 %), the only configuration there that comes to 3 %. The runs amplify a
 // relative change of 4e-6 in H into ~3e-4 in <uu>_xx by t = 8, so whether the pair passes the gate
 // (3.14 % at the exact H, 2.8 % and 3.18 % at H to six and five digits) lies within that spread.
-#include <cmath>
 #include <string>
 
 #include "kinsph/solvers/accuracy/richardson.hpp"
+#include "kinsph/solvers/accuracy/sph_resolution.hpp"
+#include "kinsph/solvers/accuracy/uu_error.hpp"
 #include "tools/plot_gnuplot.hpp"
 #include "tools/reproduce/reproduce_figures.hpp"
 #include "tools/reproduce/reproduce_regime.hpp"
@@ -20,19 +21,12 @@ namespace {
 
 constexpr double kU = 8, kPe = 21, kTEnd = 8, kEvery = 0.05;
 constexpr int kOracleLStart = 24;         // as fig11's oracle, so the context computes it once
-constexpr double kNeighbours = 100;       // 2NH², docs/benchmarks.md's neighbour count
 constexpr std::size_t kCoarseN = 4000;    // the pair (4000, 8000)
 
+// The --accuracy preset's configuration (sph_preset_neighbours = 100 neighbours), with RK4.
 SphOptions converged_options(std::size_t N) {
-  SphOptions s;
-  s.N = N;
-  s.H = std::sqrt(kNeighbours / (2.0 * static_cast<double>(N)));
-  s.kernel = KernelKind::wendland;
-  s.width = WidthMode::adaptive;
-  s.pilot = PilotWidths::bingham;
+  SphOptions s = sph_preset_options(N);
   s.integrator = IntegratorKind::rk4;
-  s.auto_step = true;
-  s.init = "fibonacci";
   return s;
 }
 
@@ -42,17 +36,11 @@ struct Scores {
   double period = 0;  // relative error of the ⟨uu⟩_xx wagging period (0 if either has none)
 };
 
-Scores score(const std::vector<Eigen::Matrix3d>& uu, const Trajectory& oracle) {
+Scores score(const Trajectory& run, const Trajectory& oracle) {
   Scores s;
-  double sum = 0;
-  std::vector<double> xx;
-  for (std::size_t k = 0; k < uu.size(); ++k) {
-    s.max_xx = std::max(s.max_xx, 3.0 * std::abs(uu[k](0, 0) - oracle.uu[k](0, 0)));
-    sum += (uu[k] - oracle.uu[k]).squaredNorm();
-    xx.push_back(uu[k](0, 0));
-  }
-  s.rms_F = std::sqrt(sum / static_cast<double>(uu.size()));
-  const double p = mean_period(interpolated_maxima(oracle.t, xx, kPeriodFrom));
+  s.max_xx = 3.0 * max_difference(run, oracle, Quantity::uu_xx);
+  s.rms_F = rms_uu_error(run.uu, oracle.uu);
+  const double p = mean_period(interpolated_maxima(oracle.t, quantity_series(run, Quantity::uu_xx), kPeriodFrom));
   const double p_oracle = mean_period(interpolated_maxima(oracle.t, quantity_series(oracle, Quantity::uu_xx), kPeriodFrom));
   if (p > 0 && p_oracle > 0) s.period = p / p_oracle - 1;
   return s;
@@ -67,27 +55,26 @@ void figure_11_converged(FigureContext& ctx) {
   ctx.note("fig11_converged: shear U = %g, Pe = %g, t in [0, %g]: Wendland kernel, adaptive widths from the Bingham "
            "pilot, %g neighbours (2NH^2), RK4 with the step following the widths (0.8 x stable), Fibonacci start; "
            "N = %zu and %zu, and the pair extrapolated in 1/N",
-           kU, kPe, kTEnd, kNeighbours, Ns[0], Ns[1]);
+           kU, kPe, kTEnd, sph_preset_neighbours, Ns[0], Ns[1]);
   Trajectory runs[2];
   for (int k = 0; k < 2; ++k) {
     runs[k] = run_sph(model, converged_options(Ns[k]), kTEnd, kEvery);
-    const Scores s = score(runs[k].uu, oracle);
+    const Scores s = score(runs[k], oracle);
     ctx.note("  fig11_converged SPH, N = %zu, H = %.4f: max |d<uu>_xx| = %.2f%% of 1/3, RMS |d<uu>|_F = %.2e, <uu>_xx "
              "period %+.2f%% [%.1f s]",
              Ns[k], converged_options(Ns[k]).H, 100 * s.max_xx, s.rms_F, 100 * s.period, runs[k].wall_seconds);
     if (!runs[k].warning.empty()) ctx.note("    driver warning: %s", runs[k].warning.c_str());
   }
-  const auto pair = richardson_extrapolate(runs[0].uu, static_cast<double>(Ns[0]), runs[1].uu,
+  Trajectory extrapolated;
+  extrapolated.t = oracle.t;
+  extrapolated.uu = richardson_extrapolate(runs[0].uu, static_cast<double>(Ns[0]), runs[1].uu,
                                            static_cast<double>(Ns[1]));
-  const Scores s = score(pair, oracle);
+  const Scores s = score(extrapolated, oracle);
   ctx.check(s.max_xx <= 0.03,
             "fig11_converged pair (%zu, %zu) extrapolated in 1/N: max |d<uu>_xx| = %.2f%% of 1/3 (limit 3%%), RMS "
             "|d<uu>|_F = %.2e, <uu>_xx period %+.2f%%",
             Ns[0], Ns[1], 100 * s.max_xx, s.rms_F, 100 * s.period);
 
-  Trajectory extrapolated;
-  extrapolated.t = oracle.t;
-  extrapolated.uu = pair;
   const std::string coarse = std::to_string(Ns[0]), fine = std::to_string(Ns[1]);
   write_columns(ctx.path("fig11_converged.csv"), {"t", "uu_xx_N" + coarse, "uu_xx_N" + fine, "uu_xx_pair", "uu_xx_oracle"},
                 {oracle.t, quantity_series(runs[0], Quantity::uu_xx), quantity_series(runs[1], Quantity::uu_xx),
