@@ -92,7 +92,7 @@ void levels(const std::string& name, const Case& c, std::size_t N_max) {
     if (k >= 2) {
       const double local = std::log2(d[k - 2] / d[k - 1]);
       rate = std::max(sph_min_rate, std::min(rate, local));
-      const double estimate = d[k - 1] * std::pow(2.0, -rate) / (1 - std::pow(2.0, -rate));
+      const double estimate = sph_finest_error(d[k - 1], rate);
       std::printf("  rate=%.2f p=%.2f  e=%.3e  e/error=%.2f  (e+floor)/error=%.2f", local, rate, estimate,
                   estimate / error, (estimate + sph_floor) / error);
     }

@@ -28,6 +28,10 @@ SphOptions sph_preset_options(std::size_t N) {
   return o;
 }
 
+double sph_finest_error(double last_difference, double rate) {
+  return last_difference * std::pow(2.0, -rate) / (1 - std::pow(2.0, -rate));
+}
+
 SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error) {
   if (!(target_rms_error >= sph_min_target && target_rms_error <= 0.5))
     throw_invalid("target_rms_error", target_rms_error,
@@ -77,7 +81,7 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
       rate = std::min(rate, std::log2(differences[j - 1] / std::max(differences[j], 1e-300)));
     rate = std::max(rate, sph_min_rate);
     // The finest run's own error: the geometric tail after the last difference.
-    const double finest_error = differences.back() * std::pow(2.0, -rate) / (1 - std::pow(2.0, -rate));
+    const double finest_error = sph_finest_error(differences.back(), rate);
     const double needed = static_cast<double>(finest) * std::pow(finest_error / planned, 1 / rate);
     const auto choice = [&](std::size_t N, double falling_part) {
       SphChoice c;

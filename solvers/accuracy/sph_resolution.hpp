@@ -35,6 +35,10 @@ inline constexpr double sph_min_target = 3e-3;
 inline constexpr std::size_t sph_max_pilot = 4000;
 inline constexpr std::size_t sph_max_particles = 2 * sph_max_pilot;
 
+/// The error of the finest pilot run from the last difference d at rate p: the geometric tail
+/// d·2^(−p)/(1 − 2^(−p)).
+double sph_finest_error(double last_difference, double rate);
+
 /// The preset's configuration at N particles (H = min(π/4, sqrt(K/(2N)))).
 SphOptions sph_preset_options(std::size_t N);
 
