@@ -5,7 +5,9 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "kinsph/core/errors.hpp"
@@ -104,4 +106,54 @@ TEST_CASE("richardson: SPH with fixed Wendland widths at 100 neighbours: error �
   MESSAGE("steps: N = 300 " << dt_coarse << ", N = 600 " << dt_fine);
   CHECK(std::abs((time_error_coarse / time_error_fine) / (dt_coarse / dt_fine) - 1.0) < 0.25);
   CHECK(e_euler_x < 0.5 * e_euler_fine);
+}
+
+TEST_CASE("richardson_extrapolate_log: exact on X + (A + B ln n)/n, and leaves r² of a pure power where the pair leaves r") {
+  Eigen::Matrix3d X, A, B;
+  X << 0.5, 0.1, 0, 0.1, 0.3, 0.02, 0, 0.02, 0.2;
+  A << 1, -2, 0.5, -2, 3, 0, 0.5, 0, -4;
+  B << -3, 1, 0, 1, 2, 0.7, 0, 0.7, 1;
+  auto at = [&](double m) { return Eigen::Matrix3d(X + (A + B * std::log(m)) / m); };
+  // Doubling (the weights are then (1, −4, 4)) and uneven resolutions.
+  for (const auto& n : {std::array<double, 3>{1000, 2000, 4000}, std::array<double, 3>{300, 700, 1600}}) {
+    const std::vector<Eigen::Matrix3d> c{at(n[0])}, m{at(n[1])}, f{at(n[2])};
+    // Round-off only: |w| sums to ≤ ~20 here, the samples are O(1).
+    CHECK((richardson_extrapolate_log(c, n[0], m, n[1], f, n[2])[0] - X).norm() < 1e-13);
+  }
+  const std::vector<Eigen::Matrix3d> c{at(1000)}, m{at(2000)}, f{at(4000)};
+  const Eigen::Matrix3d weights = c[0] - 4 * m[0] + 4 * f[0];
+  CHECK((richardson_extrapolate_log(c, 1000, m, 2000, f, 4000)[0] - weights).norm() < 1e-13);
+
+  // X + C n^(−p): the pair (n, 2n) in p = 1 leaves C n^(−p)·r with r = 2^(1−p) − 1, the triple
+  // (n, 2n, 4n) leaves C n^(−p)·r² (the weights 1 − 4·2^(−p) + 4·4^(−p) = (1 − 2^(1−p))²).
+  const double n = 500;
+  for (const double p : {0.6, 0.8, 1.3}) {
+    auto power = [&](double k) { return Eigen::Matrix3d(X + A * std::pow(k * n, -p)); };
+    const std::vector<Eigen::Matrix3d> c1{power(1)}, m1{power(2)}, f1{power(4)};
+    const double r = std::pow(2.0, 1 - p) - 1;
+    const Eigen::Matrix3d pair = richardson_extrapolate(c1, n, m1, 2 * n)[0] - X;
+    const Eigen::Matrix3d triple = richardson_extrapolate_log(c1, n, m1, 2 * n, f1, 4 * n)[0] - X;
+    const Eigen::Matrix3d lead = A * std::pow(n, -p);
+    // Round-off only: the weights' absolute sum (3 and 9) times ‖X‖·ε ≈ 1.5e-16.
+    CHECK((pair - r * lead).norm() < 1e-14);
+    CHECK((triple - r * r * lead).norm() < 1e-14);
+  }
+}
+
+TEST_CASE("richardson_extrapolate_log: bad arguments name the parameter") {
+  const std::vector<Eigen::Matrix3d> one(1, Eigen::Matrix3d::Identity()), two(2, Eigen::Matrix3d::Identity());
+  auto parameter = [](auto&& call) {
+    try {
+      call();
+    } catch (const InvalidArgument& e) {
+      return e.parameter();
+    }
+    return std::string("none");
+  };
+  CHECK(parameter([&] { richardson_extrapolate_log(one, 1, one, 2, two, 4); }) == "samples");
+  CHECK(parameter([&] { richardson_extrapolate_log({}, 1, {}, 2, {}, 4); }) == "samples");
+  CHECK(parameter([&] { richardson_extrapolate_log(one, 1, one, 1, one, 4); }) == "n");
+  CHECK(parameter([&] { richardson_extrapolate_log(one, 1, one, 4, one, 2); }) == "n");
+  CHECK(parameter([&] { richardson_extrapolate_log(one, 0, one, 2, one, 4); }) == "n");
+  CHECK(parameter([&] { richardson_extrapolate_log(one, 1, one, 2, one, INFINITY); }) == "n");
 }

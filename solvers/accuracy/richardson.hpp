@@ -19,4 +19,17 @@ std::vector<Eigen::Matrix3d> richardson_extrapolate(std::span<const Eigen::Matri
                                                     std::span<const Eigen::Matrix3d> fine, double n_fine,
                                                     double p = 1.0);
 
+/// Three resolutions n₁ < n₂ < n₃ whose error is (a + b·ln n)/n: sample by sample Σ wₖ Xₖ with
+/// Σ w = 1, Σ w/n = 0 and Σ w·ln(n)/n = 0 (at (n, 2n, 4n) the weights are (1, −4, 4)). Why this
+/// model: an error c·n^(−p) with p near 1 is (a + b·ln n)/n to first order in 1 − p, and where the
+/// pairs of `richardson_extrapolate` (p = 1) leave a share r = 2^(1−p) − 1 of the coarse run's
+/// error, the doubling triple leaves r² of it — exactly, for a pure power (the weights sum to
+/// (1 − 2^(1−p))² on it). The weights' absolute sum (9 at doubling) multiplies whatever part of
+/// the error does not fall with n, so it pays only where the pairs' error itself falls as 1/n
+/// (docs/reproduction.md, Fig. 11). InvalidArgument("samples") unless the three series have the
+/// same non-zero length, ("n") unless 0 < n₁ < n₂ < n₃ (finite).
+std::vector<Eigen::Matrix3d> richardson_extrapolate_log(std::span<const Eigen::Matrix3d> coarse, double n_coarse,
+                                                        std::span<const Eigen::Matrix3d> medium, double n_medium,
+                                                        std::span<const Eigen::Matrix3d> fine, double n_fine);
+
 }  // namespace kinsph
