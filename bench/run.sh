@@ -75,7 +75,7 @@ for (search, threads, pilot), pts in sorted(rows.items()):
         continue
     wall = slope([(math.log(n), math.log(t)) for n, t, _ in pts])
     cpu = slope([(math.log(n), math.log(c)) for n, _, c in pts])
-    print(f"{names[search]:10s} threads={threads} pilot={('fixed', 'previous', 'lagged')[pilot]}: "
+    print(f"{names[search]:10s} threads={threads} pilot={('fixed', 'previous', 'lagged', 'bingham')[pilot]}: "
           f"slope wall {wall:.3f}, process CPU {cpu:.3f} over N = {min(p[0] for p in pts)}..{max(p[0] for p in pts)}")
 PY
 fi
@@ -89,13 +89,15 @@ if [[ "${SKIP_TTA:-0}" != 1 ]]; then
   OMP_WAIT_POLICY=${TTA_OMP_WAIT_POLICY:-passive} "$build/bench/time_to_accuracy/time_to_accuracy" \
     --out "$tta" --threads 2 \
     ${TTA_GRID:---case all --sph-N 500,1000,2000 --sph-neighbours 100 --sph-integrators euler,heun \
-      --sph-dt-fraction 0.5 --sph-step auto --sph-init fibonacci --sph-richardson 2 \
-      --sph-configs wendland:fixed:lagged:100/200,wendland:adaptive:bingham:100 \
+      --sph-dt-fraction 0.8 --sph-step auto --sph-init fibonacci --sph-richardson 2 \
+      --sph-configs wendland:fixed:lagged:100/200,wendland:adaptive:bingham:100/150/200 \
       --bd-N 100000,1000000 --bd-dt 0.005 --spectral-L 8,12,16 --levels 1e-2,3e-3,1e-3,3e-4} \
     | tee "$tta/table.md"
   cases=("elongation:elongation U = 7.5, Pe = 2, t <= 6" "shear:shear U = 4, Pe = 1, t <= 10"
          "planar:planar elongation U = 6, kappa = diag(0, -3, 3), t <= 6"
-         "mixed:mixed kappa = [[.5,1,0],[2,-1,0],[0,0,.5]], U = 3, t <= 6")
+         "mixed:mixed kappa = [[.5,1,0],[2,-1,0],[0,0,.5]], U = 3, t <= 6"
+         "biaxial:biaxial elongation U = 3, kappa = diag(1.5, 1.5, -3), t <= 6"
+         "tumbling:tumbling shear U = 6, Pe = 3, t <= 8")
   for entry in "${cases[@]}"; do
     c=${entry%%:*}
     [[ -f "$tta/runs_$c.csv" ]] || continue  # a TTA_GRID with one --case

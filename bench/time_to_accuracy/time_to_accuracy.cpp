@@ -1,7 +1,9 @@
 // Time to accuracy: SPH, Brownian dynamics and the spectral solver at coarse L scored against the
 // spectral oracle over a grid of their parameters, isotropic start:
 //   elongation: U = 7.5, Pe = 2, t ∈ [0, 6];        shear: U = 4, Pe = 1, t ∈ [0, 10];
-//   planar:     U = 6, κ = diag(0, −3, 3), t ≤ 6;    mixed: U = 3, κ = [[.5,1,0],[2,−1,0],[0,0,.5]], t ≤ 6.
+//   planar:     U = 6, κ = diag(0, −3, 3), t ≤ 6;    mixed: U = 3, κ = [[.5,1,0],[2,−1,0],[0,0,.5]], t ≤ 6;
+//   biaxial:    U = 3, κ = diag(1.5, 1.5, −3), t ≤ 6 (ψ a girdle round the z axis);
+//   tumbling:   shear U = 6, Pe = 3, t ≤ 8 (the director tumbles: an error that is mostly phase).
 // error = RMS over the samples t = 0, 0.1, …, t_end of ‖⟨uu⟩ − ⟨uu⟩_oracle‖_F (one realisation,
 // no time averaging); cost = wall seconds of the whole run (construction included) with the
 // threads given, and the process CPU seconds beside it (robust against a loaded machine).
@@ -11,7 +13,7 @@
 // no other run of the method is both cheaper and more accurate) and prints, per case, the cheapest
 // run of each method that reaches each error level.
 //
-// Usage: time_to_accuracy [--case elongation|shear|planar|mixed|all] [--out DIR] [--threads 2]
+// Usage: time_to_accuracy [--case elongation|shear|planar|mixed|biaxial|tumbling|all] [--out DIR] [--threads 2]
 //          [--sph-N 300,1000] [--sph-neighbours 30,60] [--sph-dt-fraction 0.5,0.2] [--sph-tol 1e-3,1e-4]
 //          [--sph-integrators euler,heun,rk4,adaptive]
 //          [--sph-init fibonacci,isotropic] [--sph-pilot previous,lagged,bingham] [--sph-width adaptive,fixed]
@@ -30,6 +32,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <sstream>
@@ -155,7 +158,9 @@ struct Grid {
   std::vector<double> levels{1e-2, 3e-3, 1e-3};
   // > 1: each SPH run is also run at this many times its N (same neighbour count and step
   // fraction) and the pair's Richardson extrapolation in 1/N is scored as method "sph-rx", its
-  // cost the sum of both runs (solvers/accuracy/richardson.hpp).
+  // cost the sum of both runs (solvers/accuracy/richardson.hpp). With a ratio of 2, every
+  // (N, 2N, 4N) among those runs is also scored as "sph-rx3": richardson_extrapolate_log, its
+  // cost the sum of the three runs.
   double sph_richardson = 0;
   // "initial": dt = fraction × the stable-step estimate at t = 0, fixed for the run (with adaptive
   // widths that can be far past the limit once ψ sharpens); "auto": fraction × the estimate at
@@ -204,6 +209,10 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   const auto oracle = trajectory([&] { return std::make_unique<SpectralSolver>(c.model, so); }, c.t_end);
 
   std::vector<Run> runs;
+  // Each SPH trajectory by its configuration and N, for the triples: the N of a pair's fine run is
+  // often the next grid N, whose trajectory is then the same (the runs are deterministic) and
+  // its first timing is kept.
+  std::map<std::string, std::map<double, std::pair<Run, std::vector<Eigen::Matrix3d>>>> sph_runs;
   for (const double Nd : g.sph_N)
     for (const auto& [kernel, width, pilot, neighbour_list] : sph_configs(g))
     for (const double nb : neighbour_list)
@@ -253,6 +262,9 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
                               return s;
                             },
                             c.t_end, oracle);
+            const std::string config = kernel + ":" + width + ":" + pilot + ":" + std::to_string(nb) + ":" +
+                                       integrator + ":" + std::to_string(knob) + ":" + init;
+            sph_runs[config].try_emplace(n_run, r, uu);
             // The coarse run of a Richardson pair is a grid point of its own only if that N is
             // in the grid (it is: it is the loop's N); the fine one is added only through the pair.
             if (n_run == Nd) {
@@ -277,6 +289,27 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
             }
            }
           }
+  if (g.sph_richardson == 2)
+    for (const auto& [config, by_N] : sph_runs)
+      for (const auto& [n1, first] : by_N) {
+        const auto second = by_N.find(2 * n1), third = by_N.find(4 * n1);
+        if (second == by_N.end() || third == by_N.end()) continue;
+        Run x = first.first;
+        x.method = "sph-rx3";  // named by its coarse run: N, 2N and 4N
+        x.wall = first.first.wall + second->second.first.wall + third->second.first.wall;
+        x.cpu = first.first.cpu + second->second.first.cpu + third->second.first.cpu;
+        const auto& a = first.second;
+        const auto& b = second->second.second;
+        const auto& c3 = third->second.second;
+        if (a.empty() || b.empty() || c3.empty()) {
+          x.status = "failed";
+          x.error = NAN;
+        } else {
+          x.error = rms_uu_error(richardson_extrapolate_log(a, n1, b, 2 * n1, c3, 4 * n1), oracle);
+        }
+        print_run(x);
+        runs.push_back(x);
+      }
   // The reference row: the spectral solver at coarser L against the L = 32 oracle.
   for (const double L : g.spectral_L) {
     Run r;
@@ -305,8 +338,16 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
 
   write_runs(out_dir + "/runs_" + c.name + ".csv", runs);
   std::vector<Run> fronts;
-  for (const char* m : {"sph", "sph-rx", "bd", "spectral"})
+  for (const char* m : {"sph", "sph-rx", "sph-rx3", "bd", "spectral"})
     for (const auto& r : pareto_front(runs, m)) fronts.push_back(r);
+  // SPH's front over all its forms (plain, pair, triple): the one the slope criterion reads.
+  std::vector<Run> sph_all;
+  for (const auto& r : runs)
+    if (r.method.rfind("sph", 0) == 0) {
+      sph_all.push_back(r);
+      sph_all.back().method = "sph-all";
+    }
+  for (const auto& r : pareto_front(sph_all, "sph-all")) fronts.push_back(r);
   write_runs(out_dir + "/pareto_" + c.name + ".csv", fronts);
 
   std::printf("| %s | level | SPH wall s (cpu s) | SPH run | BD wall s (cpu s) | BD run | BD/SPH (wall) |\n",
@@ -314,9 +355,9 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const double level : g.levels) {
     const Run* best[2] = {nullptr, nullptr};
-    // SPH's column: the cheaper of a plain run and an extrapolated pair (sph-rx) at this level.
+    // SPH's column: the cheapest of a plain run, an extrapolated pair (sph-rx) and a triple (sph-rx3).
     for (const auto& r : fronts) {
-      if (r.method == "spectral") continue;  // its own lines below the table
+      if (r.method == "spectral" || r.method == "sph-all") continue;  // spectral: its own lines below the table
       const int m = r.method == "bd" ? 1 : 0;
       if (r.error <= level && (best[m] == nullptr || r.wall < best[m]->wall)) best[m] = &r;
     }
@@ -326,7 +367,10 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
         std::snprintf(cell[m][0], sizeof cell[m][0], "%.3g (%.3g)", best[m]->wall, best[m]->cpu);
         if (m == 0)
           std::snprintf(cell[m][1], sizeof cell[m][1], "%sN=%zu H=%.3g dt=%g %s, %s, %s widths, pilot %s",
-                        best[m]->method == "sph-rx" ? "extrapolated pair, " : "", best[m]->N, best[m]->H, best[m]->dt,
+                        best[m]->method == "sph-rx"    ? "extrapolated pair, "
+                        : best[m]->method == "sph-rx3" ? "extrapolated (N, 2N, 4N), "
+                                                       : "",
+                        best[m]->N, best[m]->H, best[m]->dt,
                         best[m]->integrator.c_str(), best[m]->kernel.c_str(), best[m]->width.c_str(),
                         best[m]->pilot.c_str());
         else
@@ -342,7 +386,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   }
   // The slope of log error against log wall seconds along each front (least squares): BD's
   // statistical error gives −½; a deterministic scheme of order p in h at cost ∝ h^(−q) gives −p/q.
-  for (const char* m : {"sph", "sph-rx", "bd"}) {
+  for (const char* m : {"sph", "sph-rx", "sph-rx3", "sph-all", "bd"}) {
     double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
     for (const auto& r : fronts)
       if (r.method == m) {
@@ -405,16 +449,21 @@ int main(int argc, char** argv) {
       else throw std::invalid_argument("unknown option " + a);
     }
     if (which != "all" && which != "elongation" && which != "shear" && which != "planar" && which != "mixed" &&
-        which != "custom")
-      throw std::invalid_argument("--case must be elongation, shear, planar, mixed, custom (--U, --kappa, --t-end) or all");
+        which != "biaxial" && which != "tumbling" && which != "custom")
+      throw std::invalid_argument(
+          "--case must be elongation, shear, planar, mixed, biaxial, tumbling, custom (--U, --kappa, --t-end) or all");
     omp_set_num_threads(threads);
     std::filesystem::create_directories(out_dir);
-    // The two cases, then planar elongation and a κ with both strain and rotation.
+    // The paper's two kinds of flow, then planar elongation, a κ with both strain and rotation, a
+    // biaxial elongation (the rods spread round a great circle, not peaked) and a tumbling shear.
     const Eigen::Matrix3d mixed = (Eigen::Matrix3d() << 0.5, 1, 0, 2, -1, 0, 0, 0, 0.5).finished();
+    const Eigen::Matrix3d biaxial = Eigen::Vector3d(1.5, 1.5, -3).asDiagonal();
     const Case cases[] = {{"elongation", DoiModel{7.5, Flow::elongation(2.0)}, 6.0},
                           {"shear", DoiModel{4.0, Flow::shear(1.0)}, 10.0},
                           {"planar", DoiModel{6.0, Flow::planar_elongation(3.0)}, 6.0},
-                          {"mixed", DoiModel{3.0, Flow(mixed)}, 6.0}};
+                          {"mixed", DoiModel{3.0, Flow(mixed)}, 6.0},
+                          {"biaxial", DoiModel{3.0, Flow(biaxial)}, 6.0},
+                          {"tumbling", DoiModel{6.0, Flow::shear(3.0)}, 8.0}};
     for (const auto& c : cases)
       if (which == "all" || which == c.name) run_case(c, g, out_dir);
     if (which == "custom") run_case(custom, g, out_dir);
