@@ -7,7 +7,9 @@
 // and the step should cost O(N). PilotWidths::fixed runs the pilot density at
 // the uniform width H, where the nematic peak holds ~20× more sources; PilotWidths::previous
 // reuses the last widths (one pilot pass at ~100 neighbours); PilotWidths::lagged takes the widths
-// from the previous evaluation's ψ (no pilot pass). All three are measured.
+// from the previous evaluation's ψ (no pilot pass); PilotWidths::bingham from the Bingham density
+// with the particles' second moment (no pass: one O(N) sweep; the --accuracy preset's pilot).
+// All four are measured.
 //
 // Counters: particles_per_second and pair_evals_per_second (pairs inside the support of every
 // kernel sum of the step, pilot included, per wall second), pairs_per_particle (main pass only),
@@ -34,6 +36,8 @@
 #include <variant>
 #include <vector>
 
+#include "kinsph/core/particle_moment.hpp"
+#include "kinsph/solvers/sph/moment_pilot.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
 #include "kinsph/kernels/adaptive_width.hpp"
 #include "kinsph/kernels/density_sum.hpp"
@@ -96,10 +100,15 @@ Prepared& prepared(std::size_t n, SearchKind search, PilotWidths pilot) {
   return cache;
 }
 
-// Benchmark argument → pilot: 0 fixed, 1 previous, 2 lagged.
+// Benchmark argument → pilot: 0 fixed, 1 previous, 2 lagged, 3 bingham.
 PilotWidths pilot_of(long arg) {
-  return arg == 0 ? PilotWidths::fixed : arg == 1 ? PilotWidths::previous : PilotWidths::lagged;
+  constexpr PilotWidths by_arg[] = {PilotWidths::fixed, PilotWidths::previous, PilotWidths::lagged,
+                                    PilotWidths::bingham};
+  return by_arg[arg];
 }
+
+// Neither `lagged` nor `bingham` runs a pilot density pass.
+bool has_pilot_pass(PilotWidths pilot) { return pilot == PilotWidths::fixed || pilot == PilotWidths::previous; }
 
 struct PairCounts {
   std::uint64_t pilot = 0, main = 0;
@@ -116,11 +125,13 @@ PairCounts count_pairs(const SphSolver& solver) {
   PairCounts c;
   std::visit(
       [&](auto& search) {
-        if (o.pilot != PilotWidths::lagged) {  // lagged: the widths come from the last ψ, no pass
+        if (has_pilot_pass(o.pilot)) {
           if (o.pilot == PilotWidths::fixed) s.set_uniform_width(o.H);
           search.build(s);
           est.prepare(s);
           c.pilot = est.density(search, s);
+        } else if (o.pilot == PilotWidths::bingham) {
+          bingham_pilot_density(particle_second_moment(s), s, s.psi);
         }
         apply_adaptive_widths(rule, s);
         search.build(s);
@@ -132,7 +143,8 @@ PairCounts count_pairs(const SphSolver& solver) {
 }
 
 // The arguments both step benchmarks take — N, search (0 brute, 1 projection, 2 cells), threads,
-// pilot (0 fixed, 1 previous, 2 lagged) — with the thread count applied and the state prepared.
+// pilot (0 fixed, 1 previous, 2 lagged, 3 bingham) — with the thread count applied and the state
+// prepared.
 struct StepCase {
   std::size_t n;
   SearchKind search;
@@ -192,11 +204,13 @@ void BM_step_phases(benchmark::State& st) {
         for (auto _ : st) {
           auto t0 = clock::now();
           if (pilot == PilotWidths::fixed) s.set_uniform_width(o.H);
-          if (pilot != PilotWidths::lagged) search.build(s);
+          if (has_pilot_pass(pilot)) search.build(s);
           auto t1 = clock::now();
-          if (pilot != PilotWidths::lagged) {
+          if (has_pilot_pass(pilot)) {
             est.prepare(s);
             est.density(search, s);
+          } else if (pilot == PilotWidths::bingham) {
+            bingham_pilot_density(particle_second_moment(s), s, s.psi);
           }
           auto t2 = clock::now();
           apply_adaptive_widths(rule, s);
@@ -288,10 +302,10 @@ void step_cases(benchmark::internal::Benchmark* b) {
   for (long n : {100L, 1000L, 10000L, 100000L, 1000000L})
     for (long search : {0L, 1L, 2L}) {
       if ((search == 0 && n > 10000L) || (search == 1 && n > 100000L)) continue;
-      for (long pilot : {0L, 1L, 2L})
+      for (long pilot : {0L, 1L, 2L, 3L})
         for (long threads : {1L, 2L}) {
           if (n == 1000000L && pilot == 0 && threads == 1) continue;
-          if (pilot == 2 && search != 2) continue;  // lagged: the cell list only
+          if (pilot >= 2 && search != 2) continue;  // lagged, bingham: the cell list only
           b->Args({n, search, threads, pilot});
         }
     }
@@ -300,7 +314,7 @@ void step_cases(benchmark::internal::Benchmark* b) {
 void phase_cases(benchmark::internal::Benchmark* b) {
   // 10⁴ with 1 thread too: the phase shares side by side show where the two-thread step loses.
   for (long n : {10000L, 1000000L})
-    for (long pilot : {0L, 1L, 2L})
+    for (long pilot : {0L, 1L, 2L, 3L})
       for (long threads : {1L, 2L})
         if (n < 1000000L || threads == 2) b->Args({n, 2, threads, pilot});
 }
