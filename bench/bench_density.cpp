@@ -118,6 +118,28 @@ void BM_density_gradient(benchmark::State& st) {
   report(st, pairs, threads, s.store, cpu);
 }
 
+// ψ alone (the pilot pass of adaptive widths), same state and arguments as BM_density_gradient;
+// the gradient columns of the report are then the last fused pass's, not this one's.
+void BM_density(benchmark::State& st) {
+  const auto n = static_cast<std::size_t>(st.range(0));
+  const int threads = static_cast<int>(st.range(1));
+  const auto kind = static_cast<KernelKind>(st.range(2));
+  State& s = state(n, kind);
+  DensityEstimator est(kind);
+  est.use_baseline_instructions(st.range(3) == 1);
+  est.prepare(s.store);
+  omp_set_num_threads(threads);
+  const double cpu0 = process_cpu_seconds();
+  std::uint64_t pairs = 0;
+  for (auto _ : st) {
+    pairs = est.density(s.search, s.store);
+    benchmark::ClobberMemory();
+  }
+  const double cpu = process_cpu_seconds() - cpu0;
+  st.SetLabel(std::string(to_string(kind)) + "/" + est.instruction_set() + "/density only");
+  report(st, pairs, threads, s.store, cpu);
+}
+
 // The scalar reference loop (single thread by construction), cusp kernel.
 void BM_density_gradient_scalar_reference(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
@@ -206,6 +228,12 @@ void sizes(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_density_gradient)
+    ->Apply(sizes)
+    ->ArgNames({"N", "threads", "kernel", "sse2"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.05);
+BENCHMARK(BM_density)
     ->Apply(sizes)
     ->ArgNames({"N", "threads", "kernel", "sse2"})
     ->UseRealTime()
