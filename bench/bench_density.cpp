@@ -96,9 +96,12 @@ void report(benchmark::State& st, std::uint64_t pairs_per_pass, int threads, con
   st.counters["grad_rel_rms_error"] = std::sqrt(g2 / gg);
 }
 
+// The particle sums of one pass, fused ψ + ∇ψ or ψ alone (the pilot pass of adaptive widths).
 // args: N, threads, kernel (0 cusp, 1 spline, 2 wendland), instruction set (0 the automatic
-// choice, capped by KINSPH_ISA; 1 sse2); the label names the set that ran.
-void BM_density_gradient(benchmark::State& st) {
+// choice, capped by KINSPH_ISA; 1 sse2); the label names the set that ran. With ψ alone the
+// gradient columns of the report are the last fused pass's, not this one's.
+template <bool Gradient>
+void particle_sums(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
   const int threads = static_cast<int>(st.range(1));
   const auto kind = static_cast<KernelKind>(st.range(2));
@@ -110,35 +113,16 @@ void BM_density_gradient(benchmark::State& st) {
   const double cpu0 = process_cpu_seconds();
   std::uint64_t pairs = 0;
   for (auto _ : st) {
-    pairs = est.density_and_gradient(s.search, s.store);
+    pairs = Gradient ? est.density_and_gradient(s.search, s.store) : est.density(s.search, s.store);
     benchmark::ClobberMemory();
   }
   const double cpu = process_cpu_seconds() - cpu0;
-  st.SetLabel(std::string(to_string(kind)) + "/" + est.instruction_set());
+  st.SetLabel(std::string(to_string(kind)) + "/" + est.instruction_set() + (Gradient ? "" : "/density only"));
   report(st, pairs, threads, s.store, cpu);
 }
 
-// ψ alone (the pilot pass of adaptive widths), same state and arguments as BM_density_gradient;
-// the gradient columns of the report are then the last fused pass's, not this one's.
-void BM_density(benchmark::State& st) {
-  const auto n = static_cast<std::size_t>(st.range(0));
-  const int threads = static_cast<int>(st.range(1));
-  const auto kind = static_cast<KernelKind>(st.range(2));
-  State& s = state(n, kind);
-  DensityEstimator est(kind);
-  est.use_baseline_instructions(st.range(3) == 1);
-  est.prepare(s.store);
-  omp_set_num_threads(threads);
-  const double cpu0 = process_cpu_seconds();
-  std::uint64_t pairs = 0;
-  for (auto _ : st) {
-    pairs = est.density(s.search, s.store);
-    benchmark::ClobberMemory();
-  }
-  const double cpu = process_cpu_seconds() - cpu0;
-  st.SetLabel(std::string(to_string(kind)) + "/" + est.instruction_set() + "/density only");
-  report(st, pairs, threads, s.store, cpu);
-}
+void BM_density_gradient(benchmark::State& st) { particle_sums<true>(st); }
+void BM_density(benchmark::State& st) { particle_sums<false>(st); }
 
 // The scalar reference loop (single thread by construction), cusp kernel.
 void BM_density_gradient_scalar_reference(benchmark::State& st) {
