@@ -157,3 +157,63 @@ TEST_CASE("richardson_extrapolate_log: bad arguments name the parameter") {
   CHECK(parameter([&] { richardson_extrapolate_log(one, 0, one, 2, one, 4); }) == "n");
   CHECK(parameter([&] { richardson_extrapolate_log(one, 1, one, 2, one, INFINITY); }) == "n");
 }
+
+TEST_CASE("richardson_extrapolate_quadratic: exact on X + A/n + B/n², leaves C/(8n³) of C/n³ at doubling") {
+  Eigen::Matrix3d X, A, B, C;
+  X << 0.5, 0.1, 0, 0.1, 0.3, 0.02, 0, 0.02, 0.2;
+  A << 1, -2, 0.5, -2, 3, 0, 0.5, 0, -4;
+  B << -3, 1, 0, 1, 2, 0.7, 0, 0.7, 1;
+  C << 2, 0, 1, 0, -1, 0.3, 1, 0.3, 5;
+  for (const auto& n : {std::array<double, 3>{1000, 2000, 4000}, std::array<double, 3>{300, 700, 1600}}) {
+    auto at = [&](double m) { return Eigen::Matrix3d(X + A / m + B / (m * m)); };
+    const std::vector<Eigen::Matrix3d> c{at(n[0])}, m{at(n[1])}, f{at(n[2])};
+    CHECK((richardson_extrapolate_quadratic(c, n[0], m, n[1], f, n[2])[0] - X).norm() < 1e-13);
+  }
+  const double n = 50;  // C/n³ = 8e-6·C: far above the round-off of the weights (|w| sums to 5)
+  auto cubic = [&](double m) { return Eigen::Matrix3d(X + A / m + B / (m * m) + C / (m * m * m)); };
+  const std::vector<Eigen::Matrix3d> c{cubic(n)}, m{cubic(2 * n)}, f{cubic(4 * n)};
+  const Eigen::Matrix3d left = richardson_extrapolate_quadratic(c, n, m, 2 * n, f, 4 * n)[0] - X;
+  // (1 − 6/8 + 8/64)/3 = 1/8 of the coarse run's C/n³.
+  CHECK((left - C / (8 * n * n * n)).norm() < 1e-14);
+  // The argument checks are the log variant's.
+  const std::vector<Eigen::Matrix3d> one(1, Eigen::Matrix3d::Identity()), two(2, Eigen::Matrix3d::Identity());
+  CHECK_THROWS_AS(richardson_extrapolate_quadratic(one, 1, one, 2, two, 4), InvalidArgument);
+  CHECK_THROWS_AS(richardson_extrapolate_quadratic(one, 2, one, 2, one, 4), InvalidArgument);
+}
+
+TEST_CASE("richardson_extrapolate_quadratic: SPH with fixed Wendland widths, the H⁴ term the pair leaves removed") {
+  // The mixed flow of the pair's test at 200 neighbours, Heun at 0.8 × the stable step before
+  // every step (`--dt auto`): the error is a·H² + b·H⁴ + d (d set by the neighbour count) with
+  // H² = 100/N, so the pair (N, 2N) leaves r(N) = q/N² + d, and the triple (N, 2N, 4N) removes the
+  // q/N² term, leaving d + O(1/N³). The pairs' ratio r(500)/r(1000) = (4q' + d)/(q' + d), with
+  // q' = q/1000², is ≥ 2.5 exactly when q' ≥ d, i.e. when at least half of r(1000) is the 1/N²
+  // term: then the triple is below r(1000)/2. Measured: ratio 3.6, triple 2.6× below r(1000).
+  const DoiModel model{3.0, Flow((Eigen::Matrix3d() << 0.5, 1, 0, 2, -1, 0, 0, 0, 0.5).finished())};
+  const double t_end = 3.0, neighbours = 200;
+  SpectralOptions so;
+  so.L = 24;
+  so.tol = 1e-10;
+  SpectralSolver oracle_solver(model, so);
+  const auto oracle = sample_second_moments(oracle_solver, t_end);
+  auto sph = [&](std::size_t N) {
+    SphOptions o;
+    o.N = N;
+    o.H = std::sqrt(neighbours / (2.0 * static_cast<double>(N)));
+    o.kernel = KernelKind::wendland;
+    o.width = WidthMode::fixed;
+    o.integrator = IntegratorKind::heun;
+    o.init = "fibonacci";
+    o.auto_step = true;
+    SphSolver s(model, o);
+    s.on_warning = {};
+    return sample_second_moments(s, t_end);
+  };
+  const auto r1 = sph(500), r2 = sph(1000), r4 = sph(2000);
+  const double pair_coarse = rms_uu_error(richardson_extrapolate(r1, 500, r2, 1000), oracle);
+  const double pair_fine = rms_uu_error(richardson_extrapolate(r2, 1000, r4, 2000), oracle);
+  const double triple = rms_uu_error(richardson_extrapolate_quadratic(r1, 500, r2, 1000, r4, 2000), oracle);
+  MESSAGE("RMS errors: N = 2000 " << rms_uu_error(r4, oracle) << ", pairs " << pair_coarse << " / " << pair_fine
+                                  << ", triple " << triple);
+  CHECK(pair_coarse > 2.5 * pair_fine);
+  CHECK(triple < 0.5 * pair_fine);
+}

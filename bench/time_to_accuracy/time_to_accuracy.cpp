@@ -159,8 +159,9 @@ struct Grid {
   // > 1: each SPH run is also run at this many times its N (same neighbour count and step
   // fraction) and the pair's Richardson extrapolation in 1/N is scored as method "sph-rx", its
   // cost the sum of both runs (solvers/accuracy/richardson.hpp). With a ratio of 2, every
-  // (N, 2N, 4N) among those runs is also scored as "sph-rx3": richardson_extrapolate_log, its
-  // cost the sum of the three runs.
+  // (N, 2N, 4N) among those runs is also scored twice, its cost the sum of the three runs:
+  // "sph-rx3", richardson_extrapolate_quadratic (a/N + b/N²: fixed widths' H² and H⁴), and
+  // "sph-rxlog", richardson_extrapolate_log ((a + b ln N)/N: a slow power of N).
   double sph_richardson = 0;
   // "initial": dt = fraction × the stable-step estimate at t = 0, fixed for the run (with adaptive
   // widths that can be far past the limit once ψ sharpens); "auto": fraction × the estimate at
@@ -294,21 +295,25 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
       for (const auto& [n1, first] : by_N) {
         const auto second = by_N.find(2 * n1), third = by_N.find(4 * n1);
         if (second == by_N.end() || third == by_N.end()) continue;
-        Run x = first.first;
-        x.method = "sph-rx3";  // named by its coarse run: N, 2N and 4N
-        x.wall = first.first.wall + second->second.first.wall + third->second.first.wall;
-        x.cpu = first.first.cpu + second->second.first.cpu + third->second.first.cpu;
         const auto& a = first.second;
         const auto& b = second->second.second;
         const auto& c3 = third->second.second;
-        if (a.empty() || b.empty() || c3.empty()) {
-          x.status = "failed";
-          x.error = NAN;
-        } else {
-          x.error = rms_uu_error(richardson_extrapolate_log(a, n1, b, 2 * n1, c3, 4 * n1), oracle);
+        for (const bool quadratic : {true, false}) {
+          Run x = first.first;
+          x.method = quadratic ? "sph-rx3" : "sph-rxlog";  // named by its coarse run: N, 2N and 4N
+          x.wall = first.first.wall + second->second.first.wall + third->second.first.wall;
+          x.cpu = first.first.cpu + second->second.first.cpu + third->second.first.cpu;
+          if (a.empty() || b.empty() || c3.empty()) {
+            x.status = "failed";
+            x.error = NAN;
+          } else {
+            x.error = rms_uu_error(quadratic ? richardson_extrapolate_quadratic(a, n1, b, 2 * n1, c3, 4 * n1)
+                                             : richardson_extrapolate_log(a, n1, b, 2 * n1, c3, 4 * n1),
+                                   oracle);
+          }
+          print_run(x);
+          runs.push_back(x);
         }
-        print_run(x);
-        runs.push_back(x);
       }
   // The reference row: the spectral solver at coarser L against the L = 32 oracle.
   for (const double L : g.spectral_L) {
@@ -338,9 +343,9 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
 
   write_runs(out_dir + "/runs_" + c.name + ".csv", runs);
   std::vector<Run> fronts;
-  for (const char* m : {"sph", "sph-rx", "sph-rx3", "bd", "spectral"})
+  for (const char* m : {"sph", "sph-rx", "sph-rx3", "sph-rxlog", "bd", "spectral"})
     for (const auto& r : pareto_front(runs, m)) fronts.push_back(r);
-  // SPH's front over all its forms (plain, pair, triple): the one the slope criterion reads.
+  // SPH's front over all its forms (plain, pair, triples): the one the slope criterion reads.
   std::vector<Run> sph_all;
   for (const auto& r : runs)
     if (r.method.rfind("sph", 0) == 0) {
@@ -355,7 +360,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const double level : g.levels) {
     const Run* best[2] = {nullptr, nullptr};
-    // SPH's column: the cheapest of a plain run, an extrapolated pair (sph-rx) and a triple (sph-rx3).
+    // SPH's column: the cheapest of a plain run, an extrapolated pair (sph-rx) and a triple.
     for (const auto& r : fronts) {
       if (r.method == "spectral" || r.method == "sph-all") continue;  // spectral: its own lines below the table
       const int m = r.method == "bd" ? 1 : 0;
@@ -368,8 +373,9 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
         if (m == 0)
           std::snprintf(cell[m][1], sizeof cell[m][1], "%sN=%zu H=%.3g dt=%g %s, %s, %s widths, pilot %s",
                         best[m]->method == "sph-rx"    ? "extrapolated pair, "
-                        : best[m]->method == "sph-rx3" ? "extrapolated (N, 2N, 4N), "
-                                                       : "",
+                        : best[m]->method == "sph-rx3"   ? "extrapolated (N, 2N, 4N) in 1/N, 1/N^2, "
+                        : best[m]->method == "sph-rxlog" ? "extrapolated (N, 2N, 4N) in (a + b ln N)/N, "
+                                                         : "",
                         best[m]->N, best[m]->H, best[m]->dt,
                         best[m]->integrator.c_str(), best[m]->kernel.c_str(), best[m]->width.c_str(),
                         best[m]->pilot.c_str());
@@ -386,7 +392,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   }
   // The slope of log error against log wall seconds along each front (least squares): BD's
   // statistical error gives −½; a deterministic scheme of order p in h at cost ∝ h^(−q) gives −p/q.
-  for (const char* m : {"sph", "sph-rx", "sph-rx3", "sph-all", "bd"}) {
+  for (const char* m : {"sph", "sph-rx", "sph-rx3", "sph-rxlog", "sph-all", "bd"}) {
     double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
     for (const auto& r : fronts)
       if (r.method == m) {

@@ -19,6 +19,16 @@ std::vector<Eigen::Matrix3d> richardson_extrapolate(std::span<const Eigen::Matri
                                                     std::span<const Eigen::Matrix3d> fine, double n_fine,
                                                     double p = 1.0);
 
+/// Three resolutions n₁ < n₂ < n₃ whose error is a/n + b/n² + O(n⁻³): sample by sample Σ wₖ Xₖ
+/// with Σ w = 1, Σ w/n = 0 and Σ w/n² = 0 (Romberg's second column; at (n, 2n, 4n) the weights are
+/// (1, −6, 8)/3), which leaves c/(8n³) of a term c/n³ at doubling. For SPH with fixed widths at a
+/// fixed neighbour count H² ∝ 1/N, so the kernel's H² and H⁴ bias are the two terms, and Euler's
+/// O(dt) and O(dt²) errors at dt ∝ H² join them (docs/benchmarks.md, time to accuracy).
+/// InvalidArgument as for richardson_extrapolate_log.
+std::vector<Eigen::Matrix3d> richardson_extrapolate_quadratic(std::span<const Eigen::Matrix3d> coarse, double n_coarse,
+                                                              std::span<const Eigen::Matrix3d> medium, double n_medium,
+                                                              std::span<const Eigen::Matrix3d> fine, double n_fine);
+
 /// Three resolutions n₁ < n₂ < n₃ whose error is (a + b·ln n)/n: sample by sample Σ wₖ Xₖ with
 /// Σ w = 1, Σ w/n = 0 and Σ w·ln(n)/n = 0 (at (n, 2n, 4n) the weights are (1, −4, 4)). Why this
 /// model: an error c·n^(−p) with p near 1 is (a + b·ln n)/n to first order in 1 − p, and where the
