@@ -72,7 +72,9 @@ double process_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-void report(benchmark::State& st, std::uint64_t pairs_per_pass, int threads, const ParticleStore& s, double cpu_seconds) {
+// gradient: whether the pass filled ∇ψ (its error is reported only then).
+void report(benchmark::State& st, std::uint64_t pairs_per_pass, int threads, const ParticleStore& s, double cpu_seconds,
+            bool gradient = true) {
   const double pairs = static_cast<double>(pairs_per_pass) * static_cast<double>(st.iterations());
   // The machine is shared and loaded: pairs per second of process CPU time (all threads) is the
   // per-core rate while this code ran, next to the wall-clock rates.
@@ -93,13 +95,12 @@ void report(benchmark::State& st, std::uint64_t pairs_per_pass, int threads, con
     gg += f * f * (1.0 - c * c);
   }
   st.counters["psi_rel_rms_error"] = std::sqrt(e2 / p2);
-  st.counters["grad_rel_rms_error"] = std::sqrt(g2 / gg);
+  if (gradient) st.counters["grad_rel_rms_error"] = std::sqrt(g2 / gg);
 }
 
 // The particle sums of one pass, fused ψ + ∇ψ or ψ alone (the pilot pass of adaptive widths).
 // args: N, threads, kernel (0 cusp, 1 spline, 2 wendland), instruction set (0 the automatic
-// choice, capped by KINSPH_ISA; 1 sse2); the label names the set that ran. With ψ alone the
-// gradient columns of the report are the last fused pass's, not this one's.
+// choice, capped by KINSPH_ISA; 1 sse2); the label names the set that ran.
 template <bool Gradient>
 void particle_sums(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
@@ -118,7 +119,7 @@ void particle_sums(benchmark::State& st) {
   }
   const double cpu = process_cpu_seconds() - cpu0;
   st.SetLabel(std::string(to_string(kind)) + "/" + est.instruction_set() + (Gradient ? "" : "/density only"));
-  report(st, pairs, threads, s.store, cpu);
+  report(st, pairs, threads, s.store, cpu, Gradient);
 }
 
 void BM_density_gradient(benchmark::State& st) { particle_sums<true>(st); }

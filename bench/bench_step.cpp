@@ -27,6 +27,7 @@
 #include <malloc.h>
 #include <omp.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -102,9 +103,8 @@ Prepared& prepared(std::size_t n, SearchKind search, PilotWidths pilot) {
 
 // Benchmark argument → pilot: 0 fixed, 1 previous, 2 lagged, 3 bingham.
 PilotWidths pilot_of(long arg) {
-  constexpr PilotWidths by_arg[] = {PilotWidths::fixed, PilotWidths::previous, PilotWidths::lagged,
-                                    PilotWidths::bingham};
-  return by_arg[arg];
+  constexpr std::array by_arg{PilotWidths::fixed, PilotWidths::previous, PilotWidths::lagged, PilotWidths::bingham};
+  return by_arg.at(static_cast<std::size_t>(arg));
 }
 
 // Neither `lagged` nor `bingham` runs a pilot density pass.

@@ -117,7 +117,7 @@ TEST_CASE("richardson_extrapolate_log: exact on X + (A + B ln n)/n, and leaves r
   // Doubling (the weights are then (1, −4, 4)) and uneven resolutions.
   for (const auto& n : {std::array<double, 3>{1000, 2000, 4000}, std::array<double, 3>{300, 700, 1600}}) {
     const std::vector<Eigen::Matrix3d> c{at(n[0])}, m{at(n[1])}, f{at(n[2])};
-    // Round-off only: |w| sums to ≤ ~20 here, the samples are O(1).
+    // Round-off only: the weights' condition (κ ≈ 35) × their absolute sum (≤ 9) × ‖X‖·ε ≈ 5e-14.
     CHECK((richardson_extrapolate_log(c, n[0], m, n[1], f, n[2])[0] - X).norm() < 1e-13);
   }
   const std::vector<Eigen::Matrix3d> c{at(1000)}, m{at(2000)}, f{at(4000)};
@@ -134,9 +134,10 @@ TEST_CASE("richardson_extrapolate_log: exact on X + (A + B ln n)/n, and leaves r
     const Eigen::Matrix3d pair = richardson_extrapolate(c1, n, m1, 2 * n)[0] - X;
     const Eigen::Matrix3d triple = richardson_extrapolate_log(c1, n, m1, 2 * n, f1, 4 * n)[0] - X;
     const Eigen::Matrix3d lead = A * std::pow(n, -p);
-    // Round-off only: the weights' absolute sum (3 and 9) times ‖X‖·ε ≈ 1.5e-16.
+    // Round-off only: the pair's weights are closed-form (absolute sum 3); the triple's come from a
+    // 3×3 solve (κ ≈ 35, absolute sum 9): ≈ 5e-14 with ‖X‖ ≈ 0.7.
     CHECK((pair - r * lead).norm() < 1e-14);
-    CHECK((triple - r * r * lead).norm() < 1e-14);
+    CHECK((triple - r * r * lead).norm() < 1e-13);
   }
 }
 
@@ -167,14 +168,15 @@ TEST_CASE("richardson_extrapolate_quadratic: exact on X + A/n + B/n², leaves C/
   for (const auto& n : {std::array<double, 3>{1000, 2000, 4000}, std::array<double, 3>{300, 700, 1600}}) {
     auto at = [&](double m) { return Eigen::Matrix3d(X + A / m + B / (m * m)); };
     const std::vector<Eigen::Matrix3d> c{at(n[0])}, m{at(n[1])}, f{at(n[2])};
+    // Round-off: κ ≈ 60 × absolute sum ≤ 6.4 × ‖X‖·ε ≈ 6e-14.
     CHECK((richardson_extrapolate_quadratic(c, n[0], m, n[1], f, n[2])[0] - X).norm() < 1e-13);
   }
-  const double n = 50;  // C/n³ = 8e-6·C: far above the round-off of the weights (|w| sums to 5)
+  const double n = 50;  // C/n³ = 8e-6·C: far above the round-off of the weights (≈ 6e-14, above)
   auto cubic = [&](double m) { return Eigen::Matrix3d(X + A / m + B / (m * m) + C / (m * m * m)); };
   const std::vector<Eigen::Matrix3d> c{cubic(n)}, m{cubic(2 * n)}, f{cubic(4 * n)};
   const Eigen::Matrix3d left = richardson_extrapolate_quadratic(c, n, m, 2 * n, f, 4 * n)[0] - X;
   // (1 − 6/8 + 8/64)/3 = 1/8 of the coarse run's C/n³.
-  CHECK((left - C / (8 * n * n * n)).norm() < 1e-14);
+  CHECK((left - C / (8 * n * n * n)).norm() < 1e-13);
   // The argument checks are the log variant's.
   const std::vector<Eigen::Matrix3d> one(1, Eigen::Matrix3d::Identity()), two(2, Eigen::Matrix3d::Identity());
   CHECK_THROWS_AS(richardson_extrapolate_quadratic(one, 1, one, 2, two, 4), InvalidArgument);
@@ -184,10 +186,12 @@ TEST_CASE("richardson_extrapolate_quadratic: exact on X + A/n + B/n², leaves C/
 TEST_CASE("richardson_extrapolate_quadratic: SPH with fixed Wendland widths, the H⁴ term the pair leaves removed") {
   // The mixed flow of the pair's test at 200 neighbours, Heun at 0.8 × the stable step before
   // every step (`--dt auto`): the error is a·H² + b·H⁴ + d (d set by the neighbour count) with
-  // H² = 100/N, so the pair (N, 2N) leaves r(N) = q/N² + d, and the triple (N, 2N, 4N) removes the
-  // q/N² term, leaving d + O(1/N³). The pairs' ratio r(500)/r(1000) = (4q' + d)/(q' + d), with
-  // q' = q/1000², is ≥ 2.5 exactly when q' ≥ d, i.e. when at least half of r(1000) is the 1/N²
-  // term: then the triple is below r(1000)/2. Measured: ratio 3.6, triple 2.6× below r(1000).
+  // H² = 100/N, so the pair (N, 2N) leaves Q/N² + d and the triple (N, 2N, 4N), which is
+  // (4·pair(2N) − pair(N))/3, leaves d + O(1/N³). Two checks that can fail: the pairs' residual
+  // falls like 1/N² (a pure 1/N² gives 4× per doubling, a floor 1×; ≥ 2.5× asked, 3.6× measured),
+  // and the triple removes at least half of what the finer pair leaves (2.6× measured). These are
+  // norms of whole ⟨uu⟩ trajectories, whose parts differ in sign over time, so they do not add as
+  // the scalar model would: the halving is the bound asked, not a prediction from the ratio.
   const DoiModel model{3.0, Flow((Eigen::Matrix3d() << 0.5, 1, 0, 2, -1, 0, 0, 0, 0.5).finished())};
   const double t_end = 3.0, neighbours = 200;
   SpectralOptions so;

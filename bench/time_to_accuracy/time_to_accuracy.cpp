@@ -158,8 +158,8 @@ struct Grid {
   std::vector<double> levels{1e-2, 3e-3, 1e-3};
   // > 1: each SPH run is also run at this many times its N (same neighbour count and step
   // fraction) and the pair's Richardson extrapolation in 1/N is scored as method "sph-rx", its
-  // cost the sum of both runs (solvers/accuracy/richardson.hpp). With a ratio of 2, every
-  // (N, 2N, 4N) among those runs is also scored twice, its cost the sum of the three runs:
+  // cost the sum of both runs (solvers/accuracy/richardson.hpp). Every (N, 2N, 4N) among the
+  // SPH runs (grid N and pairs' fine runs alike) is also scored twice, its cost the sum of the three runs:
   // "sph-rx3", richardson_extrapolate_quadratic (a/N + b/N²: fixed widths' H² and H⁴), and
   // "sph-rxlog", richardson_extrapolate_log ((a + b ln N)/N: a slow power of N).
   double sph_richardson = 0;
@@ -200,6 +200,14 @@ std::vector<SphConfig> sph_configs(const Grid& g) {
     for (const auto& width : g.sph_width)
       for (const auto& kernel : g.sph_kernel) out.push_back({kernel, width, pilot, g.sph_neighbours});
   return out;
+}
+
+// How an SPH row of the level table was made, from its method name.
+const char* sph_form(const std::string& method) {
+  if (method == "sph-rx") return "extrapolated pair, ";
+  if (method == "sph-rx3") return "extrapolated (N, 2N, 4N) in 1/N, 1/N^2, ";
+  if (method == "sph-rxlog") return "extrapolated (N, 2N, 4N) in (a + b ln N)/N, ";
+  return "";
 }
 
 void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
@@ -263,8 +271,9 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
                               return s;
                             },
                             c.t_end, oracle);
-            const std::string config = kernel + ":" + width + ":" + pilot + ":" + std::to_string(nb) + ":" +
-                                       integrator + ":" + std::to_string(knob) + ":" + init;
+            char numbers[64];  // %.17g: every distinct neighbour count and step fraction or tolerance
+            std::snprintf(numbers, sizeof numbers, "%.17g:%.17g", nb, knob);
+            const std::string config = kernel + ":" + width + ":" + pilot + ":" + numbers + ":" + integrator + ":" + init;
             sph_runs[config].try_emplace(n_run, r, uu);
             // The coarse run of a Richardson pair is a grid point of its own only if that N is
             // in the grid (it is: it is the loop's N); the fine one is added only through the pair.
@@ -282,6 +291,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
               x.cpu = coarse_run.cpu + r.cpu;
               if (coarse.empty() || uu.empty()) {
                 x.status = "failed";
+                x.error = NAN;  // not the fine run's
               } else {
                 x.error = rms_uu_error(richardson_extrapolate(coarse, Nd, uu, n_run), oracle);
               }
@@ -290,8 +300,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
             }
            }
           }
-  if (g.sph_richardson == 2)
-    for (const auto& [config, by_N] : sph_runs)
+  for (const auto& [config, by_N] : sph_runs)
       for (const auto& [n1, first] : by_N) {
         const auto second = by_N.find(2 * n1), third = by_N.find(4 * n1);
         if (second == by_N.end() || third == by_N.end()) continue;
@@ -372,11 +381,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
         std::snprintf(cell[m][0], sizeof cell[m][0], "%.3g (%.3g)", best[m]->wall, best[m]->cpu);
         if (m == 0)
           std::snprintf(cell[m][1], sizeof cell[m][1], "%sN=%zu H=%.3g dt=%g %s, %s, %s widths, pilot %s",
-                        best[m]->method == "sph-rx"    ? "extrapolated pair, "
-                        : best[m]->method == "sph-rx3"   ? "extrapolated (N, 2N, 4N) in 1/N, 1/N^2, "
-                        : best[m]->method == "sph-rxlog" ? "extrapolated (N, 2N, 4N) in (a + b ln N)/N, "
-                                                         : "",
-                        best[m]->N, best[m]->H, best[m]->dt,
+                        sph_form(best[m]->method), best[m]->N, best[m]->H, best[m]->dt,
                         best[m]->integrator.c_str(), best[m]->kernel.c_str(), best[m]->width.c_str(),
                         best[m]->pilot.c_str());
         else

@@ -19,27 +19,31 @@ std::vector<Eigen::Matrix3d> richardson_extrapolate(std::span<const Eigen::Matri
                                                     std::span<const Eigen::Matrix3d> fine, double n_fine,
                                                     double p = 1.0);
 
+/// Three resolutions n₁ < n₂ < n₃ whose error is (a + b·ln n)/n: sample by sample Σ wₖ Xₖ with
+/// Σ w = 1, Σ w/n = 0 and Σ w·ln(n)/n = 0 (at (n, 2n, 4n) the weights are (1, −4, 4): the pair
+/// (2n, 4n) extrapolated against the pair (n, 2n) as if the pairs' error were ∝ 1/n). Why this
+/// model: an error c·n^(−p) with p near 1 is (a + b·ln n)/n to first order in 1 − p, and where the
+/// pairs of `richardson_extrapolate` (p = 1) leave a share r = 2^(1−p) − 1 of the coarse run's
+/// error, the doubling triple leaves r² of it — exactly, for a pure power (the weights sum to
+/// (1 − 2^(1−p))² on it). A part of the error that does not fall with n passes with weight 1 if it
+/// is the same in the three runs, but one that changes irregularly from run to run is amplified
+/// by up to the weights' absolute sum, 9: the model pays where the pairs' error itself falls as
+/// 1/n (docs/reproduction.md, Fig. 11), not where the pairs have reached such a part.
+/// InvalidArgument("samples") unless the three series have the same non-zero length, ("n") unless
+/// 0 < n₁ < n₂ < n₃ (finite).
+std::vector<Eigen::Matrix3d> richardson_extrapolate_log(std::span<const Eigen::Matrix3d> coarse, double n_coarse,
+                                                        std::span<const Eigen::Matrix3d> medium, double n_medium,
+                                                        std::span<const Eigen::Matrix3d> fine, double n_fine);
+
 /// Three resolutions n₁ < n₂ < n₃ whose error is a/n + b/n² + O(n⁻³): sample by sample Σ wₖ Xₖ
 /// with Σ w = 1, Σ w/n = 0 and Σ w/n² = 0 (Romberg's second column; at (n, 2n, 4n) the weights are
-/// (1, −6, 8)/3), which leaves c/(8n³) of a term c/n³ at doubling. For SPH with fixed widths at a
-/// fixed neighbour count H² ∝ 1/N, so the kernel's H² and H⁴ bias are the two terms, and Euler's
-/// O(dt) and O(dt²) errors at dt ∝ H² join them (docs/benchmarks.md, time to accuracy).
+/// (1, −6, 8)/3, absolute sum 5), which leaves c/(8n³) of a term c/n³ at doubling. For SPH with
+/// fixed widths at a fixed neighbour count H² ∝ 1/N, so the kernel's H² and H⁴ bias are the two
+/// terms, and Euler's O(dt) and O(dt²) errors at dt ∝ H² join them; what the neighbour count sets
+/// (a part that does not fall with N) is left (docs/benchmarks.md, time to accuracy).
 /// InvalidArgument as for richardson_extrapolate_log.
 std::vector<Eigen::Matrix3d> richardson_extrapolate_quadratic(std::span<const Eigen::Matrix3d> coarse, double n_coarse,
                                                               std::span<const Eigen::Matrix3d> medium, double n_medium,
                                                               std::span<const Eigen::Matrix3d> fine, double n_fine);
-
-/// Three resolutions n₁ < n₂ < n₃ whose error is (a + b·ln n)/n: sample by sample Σ wₖ Xₖ with
-/// Σ w = 1, Σ w/n = 0 and Σ w·ln(n)/n = 0 (at (n, 2n, 4n) the weights are (1, −4, 4)). Why this
-/// model: an error c·n^(−p) with p near 1 is (a + b·ln n)/n to first order in 1 − p, and where the
-/// pairs of `richardson_extrapolate` (p = 1) leave a share r = 2^(1−p) − 1 of the coarse run's
-/// error, the doubling triple leaves r² of it — exactly, for a pure power (the weights sum to
-/// (1 − 2^(1−p))² on it). The weights' absolute sum (9 at doubling) multiplies whatever part of
-/// the error does not fall with n, so it pays only where the pairs' error itself falls as 1/n
-/// (docs/reproduction.md, Fig. 11). InvalidArgument("samples") unless the three series have the
-/// same non-zero length, ("n") unless 0 < n₁ < n₂ < n₃ (finite).
-std::vector<Eigen::Matrix3d> richardson_extrapolate_log(std::span<const Eigen::Matrix3d> coarse, double n_coarse,
-                                                        std::span<const Eigen::Matrix3d> medium, double n_medium,
-                                                        std::span<const Eigen::Matrix3d> fine, double n_fine);
 
 }  // namespace kinsph
