@@ -2,9 +2,9 @@
 // Wendland kernel, adaptive widths from the Bingham pilot (h ∝ ψ^(−1/4)), the step following the
 // widths, RK4, Fibonacci start, at a fixed neighbour count; runs at N = 2000, 4000, 8000.
 // docs/reproduction.md ("Fig. 11 at 3 %") has the grid this was chosen from: the single runs'
-// error falls as N^(−0.6…−0.8) (21.6, 15.8, 10.4, 6.1 % at N = 1000 … 8000), so the (N, 2N) pair
-// in 1/N leaves a share of it, and the pairs' own error halves with each doubling (11.0, 6.1,
-// 3.1 %). An error c·N^(−p) with p near 1 is (a + b ln N)/N to first order in 1 − p, and the
+// error falls as N^(−0.6…−0.75) (16.1, 10.5, 6.3, 3.7 % at N = 2000 … 16000), so the (N, 2N) pair
+// in 1/N leaves a share of it, and the pairs' own error halves with each doubling (6.05, 3.14,
+// 1.69 %). An error c·N^(−p) with p near 1 is (a + b ln N)/N to first order in 1 − p, and the
 // three runs extrapolated under that model (richardson_extrapolate_log, weights 1, −4, 4) leave
 // the square of the share the pair leaves: that curve is the one gated at 3 %. The (4000, 8000)
 // pair is drawn and printed beside it.
