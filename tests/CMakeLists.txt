@@ -57,7 +57,7 @@ set_tests_properties(example_find_package PROPERTIES TIMEOUT 600)
 
 # The CLI tests run the kinsph binary itself.
 foreach(cli_test test_cli test_cli_defaults test_cli_outputs test_cli_options test_cli_terminal test_couette_cli test_reproduce_cli test_reproduce_output test_kill_restart test_checkpoint
-                 test_closure_cli test_cli_accuracy)
+                 test_closure_cli test_cli_accuracy test_cli_extrapolate)
   if(TARGET kinsph_cli AND TARGET ${cli_test})
     add_dependencies(${cli_test} kinsph_cli)
   endif()

@@ -82,7 +82,7 @@ TEST_CASE("the summary records the parameters used, with the method's own defaul
 }
 
 TEST_CASE("every sub-command answers --help and -h with its own usage; --version prints the version") {
-  for (const char* command : {"run", "exact", "compare", "reproduce", "converge", "couette"})
+  for (const char* command : {"run", "exact", "compare", "reproduce", "converge", "couette", "extrapolate"})
     for (const char* flag : {"--help", "-h"}) {
       const auto r = run(std::string(command) + " " + flag);
       INFO(command << " " << flag << ": " << r.err);
@@ -183,7 +183,8 @@ std::vector<std::pair<std::string, bool>> listed_options(const std::string& comm
 TEST_CASE("every option a command's --help lists is one its parser takes, with a value") {
   // The help and the parser are both built from the option table: an option in the help that the
   // parser lacked would be "unknown", one the parser took without a value would not say so.
-  for (const char* command : {"run", "exact", "compare", "reproduce", "converge", "couette", "closure-error"}) {
+  for (const char* command : {"run", "exact", "compare", "reproduce", "converge", "couette", "closure-error",
+                              "extrapolate"}) {
     const auto names = listed_options(command);
     CHECK_MESSAGE(names.size() >= 2, command);
     for (const auto& [name, flag] : names) {

@@ -25,18 +25,8 @@ double quantity_at_end(Solver& solver, double t_end, Quantity q) {
   return quantity_of(solver.second_moment(), q);
 }
 
-double sph_quantity(Options o, const DoiModel& model, double N, double H, double t_end, Quantity q) {
-  o.set("N", std::to_string(static_cast<long long>(N)));
-  char h[32];
-  std::snprintf(h, sizeof h, "%.17g", H);
-  o.set("H", h);
-  std::unique_ptr<Solver> solver;
-  try {
-    solver = make_solver(o, model, "sph");
-  } catch (const InvalidArgument& e) {
-    throw UsageError{"option --" + e.parameter() + ": " + e.what()};
-  }
-  static_cast<SphSolver&>(*solver).on_warning = {};
+double sph_quantity(const Options& o, const DoiModel& model, double N, double H, double t_end, Quantity q) {
+  const std::unique_ptr<Solver> solver = make_sph_solver_at(o, model, N, H);
   return quantity_at_end(*solver, t_end, q);
 }
 

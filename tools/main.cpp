@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   static const std::map<std::string, int (*)(Options&)> commands = {
       {"run", run_command},         {"exact", exact_command},       {"compare", compare_command},
       {"reproduce", reproduce_command}, {"converge", converge_command}, {"couette", couette_command},
-      {"closure-error", closure_error_command}};
+      {"closure-error", closure_error_command}, {"extrapolate", extrapolate_command}};
   try {
     auto line = parse_command_line(argc, argv);
     if (!line) return 0;  // the help or the version, printed

@@ -38,7 +38,7 @@ constexpr std::int64_t kMaxSeed = std::numeric_limits<std::int64_t>::max();
 std::vector<OptionSpec> make_table() {
   const auto not_aligned = [](InitialState s) { return !is_aligned(s); };
   const unsigned all_but_converge = kMethodCommands & ~kConvergeCommand;
-  const unsigned all_but_couette = kMethodCommands & ~kCouetteCommand;
+  const unsigned all_but_couette = (kMethodCommands & ~kCouetteCommand) | kExtrapolateCommand;
   std::vector<std::string> methods;
   for (const auto& m : kMethods) methods.emplace_back(m.name);
   std::vector<std::string> closures_or_all = closure_names();
@@ -60,11 +60,11 @@ std::vector<OptionSpec> make_table() {
       {"tol", kSph | kSpectral, "", "a number in (0, 1]", "local error tolerance (sph: --integrator adaptive only)", real_in(0, 1, Ends::open_low)},
       {"dt", kSph | kBd | kClosure, "1/D_r", "auto, or a finite number in (0, 1e6]", "time step; auto (sph): 0.8 x the stable step, every step", word_or("auto", real_in(0, 1e6, Ends::open_low))},
       {"t-end", kAllMethods, "1/D_r", "a finite number in [0, 1e9]", "end time", real_in(0, 1e9, Ends::closed)},
-      {"every", kAllMethods, "1/D_r", "a finite number in (0, 1e9]", "output interval (output times are hit exactly)", real_in(0, 1e9, Ends::open_low), all_but_converge},
+      {"every", kAllMethods, "1/D_r", "a finite number in (0, 1e9]", "output interval (output times are hit exactly)", real_in(0, 1e9, Ends::open_low), all_but_converge | kExtrapolateCommand},
       {"seed", kSph | kBd, "", "an integer in [0, 2^63 - 1]", "random seed of the initial state (bd: and of the noise)", integer_in(0, kMaxSeed)},
       {"init", kAllMethods, "", choices(initial_state_names.allowed()),
        "initial state (" + initial_state_names.allowed_if(not_aligned) + " for sph; aligned-* for bd only)", one_of(names_of(initial_state_names))},
-      {"threads", kAllMethods, "", "an integer in [1, 1024]", "OpenMP threads (results do not depend on it)", integer_in(1, 1024), kMethodCommands | kReproduceCommand},
+      {"threads", kAllMethods, "", "an integer in [1, 1024]", "OpenMP threads (results do not depend on it)", integer_in(1, 1024), kSphCommands | kReproduceCommand},
       {"out", kAllMethods, "", "a writable file path", "CSV: t, S, <uu>, director, stress (README)", any_value(), kRunCommand | kCompareCommand | kClosureErrorCommand},
       {"summary", kAllMethods, "", "a writable file path", "JSON summary of the run", any_value(), all_but_converge},
       {"L", kSpectral, "", "an even integer in [2, 64]", "spherical-harmonic degree", even_integer_in(2, 64), kRunCommand | kCouetteCommand | kClosureErrorCommand},
@@ -73,10 +73,10 @@ std::vector<OptionSpec> make_table() {
       {"pilot", kSph, "", choices(pilot_names.allowed()), "pilot density of adaptive widths (--width adaptive only)", one_of(names_of(pilot_names))},
       {"closure", kClosure, "", choices(join(closure_names(), "|")), "closure of <uuuu> in the second-moment equation", one_of(closure_names()), kMethodCommands & ~kClosureErrorCommand},
       {"accuracy", kSph | kSpectral | kBd, "", "a number in (0, 0.5] (bd: >= 1e-4; sph: >= 3e-3; isotropic start, fibonacci for sph)",
-       "target RMS |d<uu>|_F over the run: picks N and dt (bd), L and tol (spectral) or N, H, kernel, widths and step (sph); explicit options override it", real_in(0, 0.5, Ends::open_low)},
+       "target RMS |d<uu>|_F over the run: picks N and dt (bd), L and tol (spectral) or N, H, kernel, widths and step (sph); explicit options override it", real_in(0, 0.5, Ends::open_low), kMethodCommands},
 
       // The commands' own options.
-      {"quiet", kAllMethods, "", "a flag (in a config file: true or false)", "print nothing but errors", boolean(), kMethodCommands, "", true},
+      {"quiet", kAllMethods, "", "a flag (in a config file: true or false)", "print nothing but errors", boolean(), kSphCommands, "", true},
       {"force", kAllMethods, "", "a flag (in a config file: true or false)", "with --restart: overwrite an --out CSV that is not this run's", boolean(), kRunCommand, "", true},
       {"vtk", kAllMethods, "", "a folder path", "SPH particles with psi, h: DIR/particles_NNNN.vtk, one per output time", any_value(), kRunCommand},
       {"checkpoint", kAllMethods, "", "a writable file path", "the full state, every --checkpoint-every, at the end and the last good state on failure (sph)", any_value(), kRunCommand},
@@ -90,6 +90,9 @@ std::vector<OptionSpec> make_table() {
       {"target", kAllMethods, "", "a number in (0, 1]", "the estimated error to reach", real_in(0, 1, Ends::open_low), kConvergeCommand, "0.005"},
       {"max-N", kAllMethods, "", "an integer in [2, 2^31]", "the largest N tried", integer_in(2, kTwoTo31), kConvergeCommand, "20000"},
       {"out", kAllMethods, "", "a writable file path", "CSV: one row per pair of levels", any_value(), kConvergeCommand},
+      {"runs", kAllMethods, "", "2 or 3", "runs at N, 2N (and 4N), H scaled as N^(-1/2)", integer_in(2, 3), kExtrapolateCommand, "3"},
+      {"model", kAllMethods, "", choices("quadratic|log"), "error model of three runs: a/N + b/N^2, or (a + b ln N)/N", one_of({"quadratic", "log"}), kExtrapolateCommand, "quadratic"},
+      {"out", kAllMethods, "", "a writable file path", "CSV of the extrapolated trajectory: t, S, <uu>", any_value(), kExtrapolateCommand},
       {"nodes", kAllMethods, "", "an integer in [1, 100000]", "material points across the gap", integer_in(1, 100000), kCouetteCommand, "16"},
       {"Re", kAllMethods, "", "a finite number in (0, 1e9]", "Reynolds number", real_in(0, 1e9, Ends::open_low), kCouetteCommand, "1"},
       {"beta", kAllMethods, "", "a number in (0, 1]", "polymer share of the viscosity", real_in(0, 1, Ends::open_low), kCouetteCommand, "0.2"},
@@ -123,6 +126,10 @@ const std::vector<CommandSpec>& command_table() {
       {"compare", kCompareCommand, "[OPTIONS]   (a run, --method sph|bd|closure, beside the spectral oracle)", ""},
       {"reproduce", kReproduceCommand, "fig4|fig5|...|fig12|all [OPTIONS]   (the paper's figures: CSV + PNG)", ""},
       {"converge", kConvergeCommand, "[OPTIONS]   (SPH levels N2 = 2^(9/4) N1, H ~ N^(-1/9), error ~ 3.4 (q1 - q2))", ""},
+      {"extrapolate", kExtrapolateCommand, "[OPTIONS]   (SPH at N, 2N, 4N and one neighbour count, extrapolated in N)",
+       "Defaults: Wendland kernel, fixed widths, Fibonacci start, N = 500, H = 0.447 (200 neighbours),\n"
+       "Euler with --dt auto: the error is then a H^2 + b H^4 + a small part set by the neighbour count,\n"
+       "which three runs in 1/N and 1/N^2 reduce to that part (docs/benchmarks.md, time to accuracy)."},
       {"couette", kCouetteCommand, "[OPTIONS]   (start-up of plane Couette flow, a material point at every node)", "docs/couette.md"},
       {"closure-error", kClosureErrorCommand, "[OPTIONS]   (closures of <uuuu> scored along a trajectory)", ""},
   };

@@ -31,7 +31,9 @@ enum CommandBits : unsigned {
   kClosureErrorCommand = 16,
   kExactCommand = 32,
   kReproduceCommand = 64,
+  kExtrapolateCommand = 128,
   kMethodCommands = 31,  // the commands that run a method
+  kSphCommands = kMethodCommands | kExtrapolateCommand,  // and extrapolate, which runs SPH alone
 };
 
 struct CommandSpec {
@@ -53,7 +55,7 @@ struct OptionSpec {
   std::string allowed;  // the allowed values, as every error about the option states them
   std::string meaning;
   ValueCheck check;
-  unsigned commands = kMethodCommands;  // CommandBits of the commands that accept it
+  unsigned commands = kSphCommands;     // CommandBits of the commands that accept it
   std::string fallback = "";            // a command option's default ("" for the methods' options: apply_defaults)
   bool flag = false;                    // takes no value
 };

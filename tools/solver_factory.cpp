@@ -1,5 +1,6 @@
 #include "tools/solver_factory.hpp"
 
+#include <cstdio>
 #include <sstream>
 
 #include "kinsph/solvers/closure/closure_solver.hpp"
@@ -176,12 +177,35 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
   return std::make_unique<BrownianSolver>(model, b);
 }
 
+std::unique_ptr<Solver> make_sph_solver_at(Options o, const DoiModel& model, double N, double H) {
+  o.set("N", std::to_string(static_cast<long long>(N)));
+  char h[32];
+  std::snprintf(h, sizeof h, "%.17g", H);  // the width exactly, as the level's arithmetic gave it
+  o.set("H", h);
+  std::unique_ptr<Solver> solver;
+  try {
+    solver = make_solver(o, model, "sph");
+  } catch (const InvalidArgument& e) {
+    throw UsageError{"option --" + e.parameter() + ": " + e.what() + " (at N = " + o.text("N", "") + ")"};
+  }
+  static_cast<SphSolver&>(*solver).on_warning = {};
+  return solver;
+}
+
 void apply_defaults(Options& o, const std::string& method, const std::string& command) {
   if (command == "couette") {
     // The gap's defaults: the paper's shear case (U = 4) at nominal Pe 4, elastic enough to show.
     for (const auto& [k, v] : std::vector<std::pair<const char*, const char*>>{
              {"U", "4"}, {"t-end", "4"}, {"every", "0.25"}, {"dt", method == "bd" ? "0.002" : "0.025"},
              {"integrator", "euler"}, {"N", method == "bd" ? "20000" : "300"}, {"H", "0.5"}, {"L", "16"}})
+      o.set_default(k, v);
+  }
+  if (command == "extrapolate") {
+    // The configuration whose error has the structure the extrapolation removes: fixed Wendland
+    // widths at 200 neighbours (2NH²) from a deterministic start (a random one's noise is not a
+    // series in 1/N).
+    for (const auto& [k, v] : std::vector<std::pair<const char*, const char*>>{
+             {"kernel", "wendland"}, {"width", "fixed"}, {"init", "fibonacci"}, {"N", "500"}, {"H", "0.4472135955"}})
       o.set_default(k, v);
   }
   // Each method's defaults, written as text from its options struct so that the summary records

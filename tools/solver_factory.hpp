@@ -20,6 +20,10 @@ DoiModel make_model(const Options& options);
 std::string apply_accuracy_preset(Options& options, const std::string& method, const DoiModel& model, double t_end,
                                   double& predicted);
 std::unique_ptr<Solver> make_solver(const Options& options, const DoiModel& model, const std::string& method);
+/// An SPH solver for `options` at N particles and width H (the rest as given), its warnings
+/// silenced: for the commands that run SPH at several resolutions (converge, extrapolate). A bad
+/// value is a UsageError naming the option and the N.
+std::unique_ptr<Solver> make_sph_solver_at(Options options, const DoiModel& model, double N, double H);
 /// Fill in every option of `method` that was not given (the single table of defaults), with
 /// `command`'s own where it has them (couette: the gap's case).
 void apply_defaults(Options& options, const std::string& method, const std::string& command = "run");
