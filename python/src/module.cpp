@@ -46,6 +46,7 @@ PYBIND11_MODULE(kinsph, m) {
   bind_options(m);
   bind_solvers(m);
   bind_ensemble(m);
+  bind_extrapolation(m);
   m.def("set_threads", &set_threads, py::arg("n"),
         "Set the number of OpenMP threads of later runs started from this Python thread (results do\n"
         "not depend on it: every reduction runs in a fixed order). Raises InvalidArgument for n < 1.");

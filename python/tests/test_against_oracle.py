@@ -34,3 +34,31 @@ def test_bd_follows_the_oracle_within_its_sampling_error():
         xx, xxxx = bd.second_moment()[0, 0], bd.fourth_moment()[0, 0]
         sigma = math.sqrt((xxxx - xx * xx) / N)
         assert abs(xx - ref.uu[k, 0, 0]) < 5 * sigma, f"t = {t}"
+
+
+def test_three_sph_runs_extrapolated_in_n_beat_the_finest_one():
+    # Fixed Wendland widths at 200 neighbours (H^2 = 100/N), Euler with the step following the
+    # widths, Fibonacci start: the error is a H^2 + b H^4 + a small part set by the neighbour count,
+    # and kinsph.extrapolate's quadratic model removes the first two (docs/benchmarks.md). Asked: 3x
+    # below the finest run's error, the bound of tests/test_cli_extrapolate.cpp (measured 7.9x here in
+    # the Fig. 8 shear, 4.0x in the mixed flow there).
+    ref = oracle(3.0, 0.1)
+    Ns = [500, 1000, 2000]
+    runs = [kinsph.SPH(U=U, flow=kinsph.Flow.shear(PE), N=n, H=math.sqrt(100.0 / n), width="fixed",
+                       kernel="wendland", init="fibonacci", dt="auto", quiet=True).run(3.0, every=0.1).uu
+            for n in Ns]
+    x = kinsph.extrapolate(runs, Ns)
+    assert x.shape == runs[0].shape
+
+    def rms(a):
+        return math.sqrt(np.mean(np.sum((a - ref.uu) ** 2, axis=(1, 2))))
+
+    assert rms(x) < rms(runs[2]) / 3
+    # Two runs take the pair model, and bad arguments are refused by name.
+    assert rms(kinsph.extrapolate(runs[1:], Ns[1:], model="pair")) < rms(runs[2])
+    for bad, kw in [((runs, Ns[:2]), {}), ((runs, Ns), {"model": "cubic"}), ((runs[:1], Ns[:1]), {})]:
+        try:
+            kinsph.extrapolate(*bad, **kw)
+        except kinsph.InvalidArgument:
+            continue
+        raise AssertionError(f"not refused: {kw}")
