@@ -7,7 +7,6 @@
 // estimate of that run's error, no oracle), and writes the extrapolated trajectory.
 #include <omp.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +17,7 @@
 #include <vector>
 
 #include "kinsph/core/errors.hpp"
+#include "kinsph/core/order_parameter.hpp"
 #include "kinsph/solvers/accuracy/richardson.hpp"
 #include "kinsph/solvers/accuracy/uu_error.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
@@ -40,11 +40,6 @@ Level run_level(const Options& o, const DoiModel& model, double N, double H, dou
   level.uu = sample_second_moments(*solver, t_end, every);
   level.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return level;
-}
-
-double order_parameter(const Eigen::Matrix3d& uu) {
-  const Eigen::Matrix3d Q = uu - Eigen::Matrix3d::Identity() / 3.0;
-  return std::sqrt(1.5 * (Q.array() * Q.array()).sum());
 }
 
 }  // namespace
@@ -79,7 +74,7 @@ int extrapolate_command(Options& o) {
     levels.push_back(run_level(o, model, N, H1 * std::sqrt(N1 / N), t_end, every));
     if (!quiet) {
       std::printf("  N = %-8.0f H = %-8.5f final S %.6f [%.2f s]", N, levels.back().H,
-                  order_parameter(levels.back().uu.back()), levels.back().seconds);
+                  scalar_order_parameter(levels.back().uu.back()), levels.back().seconds);
       if (k > 0) std::printf("  RMS |d<uu>|_F from N = %.0f: %.3e", levels[k - 1].N, rms_uu_error(levels[k].uu, levels[k - 1].uu));
       std::printf("\n");
     }
@@ -92,18 +87,17 @@ int extrapolate_command(Options& o) {
                                              levels[2].N);
   if (!quiet)
     std::printf("extrapolated: final S %.6f; RMS |d<uu>|_F from the N = %.0f run %.3e (an estimate of that run's error)\n",
-                order_parameter(x.back()), levels.back().N, rms_uu_error(x, levels.back().uu));
+                scalar_order_parameter(x.back()), levels.back().N, rms_uu_error(x, levels.back().uu));
   if (o.given("out")) {
     const std::string path = o.text("out", "");
     std::ofstream csv(path);
     if (!csv) throw UsageError{"option --out: cannot open '" + path + "' for writing"};
     csv.precision(15);
     csv << "t,S,uu_xx,uu_xy,uu_xz,uu_yy,uu_yz,uu_zz\n";
+    const std::vector<double> times = sample_times(t_end, every);  // the runs' own sample times
     for (std::size_t k = 0; k < x.size(); ++k) {
-      // The sample times of sample_second_moments: k·every, the last one t_end exactly.
-      const double t = k + 1 == x.size() ? t_end : std::min(t_end, static_cast<double>(k) * every);
       const Eigen::Matrix3d& m = x[k];
-      csv << t << ',' << order_parameter(m) << ',' << m(0, 0) << ',' << m(0, 1) << ',' << m(0, 2) << ',' << m(1, 1) << ','
+      csv << times[k] << ',' << scalar_order_parameter(m) << ',' << m(0, 0) << ',' << m(0, 1) << ',' << m(0, 2) << ',' << m(1, 1) << ','
           << m(1, 2) << ',' << m(2, 2) << '\n';
     }
     if (!csv) throw UsageError{"option --out: writing '" + path + "' failed"};

@@ -13,9 +13,12 @@ namespace kinsph {
 /// The error measure's output spacing (docs/benchmarks.md, time to accuracy).
 inline constexpr double accuracy_sample_every = 0.1;
 
-/// ⟨uu⟩ at t = 0 and then at k·every up to t_end (round(t_end/every) + 1 samples, the last one at
-/// t_end exactly), advancing `solver` from time 0. InvalidArgument("t_end") unless finite ≥ 0,
-/// ("every") unless finite > 0, ("time") unless the solver is at t = 0.
+/// The sample times: t = 0 and then k·every up to t_end, round(t_end/every) + 1 of them, the last
+/// one t_end exactly. InvalidArgument("t_end") unless finite ≥ 0, ("every") unless finite > 0.
+std::vector<double> sample_times(double t_end, double every = accuracy_sample_every);
+
+/// ⟨uu⟩ at the sample_times(t_end, every), advancing `solver` from time 0. InvalidArgument as
+/// sample_times, and ("time") unless the solver is at t = 0.
 std::vector<Eigen::Matrix3d> sample_second_moments(Solver& solver, double t_end,
                                                    double every = accuracy_sample_every);
 
