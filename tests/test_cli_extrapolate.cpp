@@ -10,12 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "kinsph/core/flow.hpp"
 #include "kinsph/solvers/accuracy/richardson.hpp"
 #include "kinsph/solvers/accuracy/uu_error.hpp"
-#include "kinsph/solvers/spectral/spectral_solver.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
 #include "tests/cli_support.hpp"
+#include "tests/fixed_wendland_support.hpp"
 
 namespace {
 
@@ -48,7 +47,7 @@ TEST_CASE("extrapolate: the library's triple of the same runs, and closer to the
   using namespace kinsph;
   // The mixed flow of test_richardson, to t = 3, at the command's defaults: fixed Wendland widths,
   // N = 500, H = 0.4472135955 (200 neighbours), Fibonacci start, Euler with --dt auto.
-  const DoiModel model{3.0, Flow((Eigen::Matrix3d() << 0.5, 1, 0, 2, -1, 0, 0, 0, 0.5).finished())};
+  const DoiModel model = kinsph_test::mixed_flow();
   const double t_end = 3.0, H1 = 0.4472135955;
   const std::string csv = kScratch + "/x.csv";
   const auto r = run("extrapolate --flow custom --kappa 0.5,1,0,2,-1,0,0,0,0.5 --U 3 --t-end 3 --threads 2 --out " + csv);
@@ -60,28 +59,17 @@ TEST_CASE("extrapolate: the library's triple of the same runs, and closer to the
 
   std::vector<std::vector<Eigen::Matrix3d>> runs;
   for (const double N : {500.0, 1000.0, 2000.0}) {
-    SphOptions o;
-    o.N = static_cast<std::size_t>(N);
-    o.H = H1 * std::sqrt(500.0 / N);
-    o.kernel = KernelKind::wendland;
-    o.width = WidthMode::fixed;
-    o.integrator = IntegratorKind::euler;
-    o.init = "fibonacci";
+    // H as the command scales it: H₁·√(N₁/N), bit for bit.
+    SphOptions o = kinsph_test::fixed_wendland(static_cast<std::size_t>(N), H1 * std::sqrt(500.0 / N), IntegratorKind::euler);
     o.auto_step = true;
-    SphSolver s(model, o);
-    s.on_warning = {};
-    runs.push_back(sample_second_moments(s, t_end));
+    runs.push_back(kinsph_test::sph_trajectory(model, o, t_end));
   }
   const auto library = richardson_extrapolate_quadratic(runs[0], 500, runs[1], 1000, runs[2], 2000);
   REQUIRE(cli.size() == library.size());
   // The CSV's 15 significant digits: the same numbers to their rounding (the runs are deterministic).
   CHECK(rms_uu_error(cli, library) < 1e-13);
 
-  SpectralOptions so;
-  so.L = 24;
-  so.tol = 1e-10;
-  SpectralSolver oracle_solver(model, so);
-  const auto oracle = sample_second_moments(oracle_solver, t_end);
+  const auto oracle = kinsph_test::spectral_oracle(model, t_end);
   const double e_fine = rms_uu_error(runs[2], oracle), e_x = rms_uu_error(cli, oracle);
   MESSAGE("RMS errors: N = 2000 " << e_fine << ", extrapolated " << e_x);
   // The finest run's error is mostly the H² bias and Euler's O(dt) term, both ∝ 1/N (it halves

@@ -11,11 +11,10 @@
 #include <vector>
 
 #include "kinsph/core/errors.hpp"
-#include "kinsph/core/flow.hpp"
 #include "kinsph/solvers/accuracy/richardson.hpp"
 #include "kinsph/solvers/accuracy/uu_error.hpp"
-#include "kinsph/solvers/spectral/spectral_solver.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
+#include "tests/fixed_wendland_support.hpp"
 
 using namespace kinsph;
 
@@ -54,28 +53,16 @@ TEST_CASE("richardson: SPH with fixed Wendland widths at 100 neighbours: error �
   // A flow with strain and rotation (mixed κ, U = 3, isotropic start, t ≤ 3): a weakly ordered
   // state where the fixed widths resolve ψ everywhere. Heun at half the stable step: its O(dt²)
   // error is far below the O(H²) kernel bias (halving dt moves the error in the 4th digit).
-  const DoiModel model{3.0, Flow((Eigen::Matrix3d() << 0.5, 1, 0, 2, -1, 0, 0, 0, 0.5).finished())};
+  const DoiModel model = kinsph_test::mixed_flow();
   const double t_end = 3.0, neighbours = 100;
-  SpectralOptions so;
-  so.L = 24;
-  so.tol = 1e-10;
-  SpectralSolver oracle_solver(model, so);
-  const auto oracle = sample_second_moments(oracle_solver, t_end);
+  const auto oracle = kinsph_test::spectral_oracle(model, t_end);
   auto options = [&](std::size_t N, IntegratorKind integrator) {
-    SphOptions o;
-    o.N = N;
-    o.H = std::sqrt(neighbours / (2.0 * static_cast<double>(N)));
-    o.kernel = KernelKind::wendland;
-    o.width = WidthMode::fixed;
-    o.integrator = integrator;
-    o.init = "fibonacci";
+    SphOptions o = kinsph_test::fixed_wendland(N, std::sqrt(neighbours / (2.0 * static_cast<double>(N))), integrator);
     o.dt = 0.5 * SphSolver(model, o).stable_step();
     return o;
   };
   auto sph = [&](std::size_t N, IntegratorKind integrator = IntegratorKind::heun) {
-    SphSolver s(model, options(N, integrator));
-    s.on_warning = {};
-    return sample_second_moments(s, t_end);
+    return kinsph_test::sph_trajectory(model, options(N, integrator), t_end);
   };
   const auto coarse = sph(300), fine = sph(600);
   const double e_coarse = rms_uu_error(coarse, oracle), e_fine = rms_uu_error(fine, oracle);
@@ -192,25 +179,14 @@ TEST_CASE("richardson_extrapolate_quadratic: SPH with fixed Wendland widths, the
   // and the triple removes at least half of what the finer pair leaves (2.6× measured). These are
   // norms of whole ⟨uu⟩ trajectories, whose parts differ in sign over time, so they do not add as
   // the scalar model would: the halving is the bound asked, not a prediction from the ratio.
-  const DoiModel model{3.0, Flow((Eigen::Matrix3d() << 0.5, 1, 0, 2, -1, 0, 0, 0, 0.5).finished())};
+  const DoiModel model = kinsph_test::mixed_flow();
   const double t_end = 3.0, neighbours = 200;
-  SpectralOptions so;
-  so.L = 24;
-  so.tol = 1e-10;
-  SpectralSolver oracle_solver(model, so);
-  const auto oracle = sample_second_moments(oracle_solver, t_end);
+  const auto oracle = kinsph_test::spectral_oracle(model, t_end);
   auto sph = [&](std::size_t N) {
-    SphOptions o;
-    o.N = N;
-    o.H = std::sqrt(neighbours / (2.0 * static_cast<double>(N)));
-    o.kernel = KernelKind::wendland;
-    o.width = WidthMode::fixed;
-    o.integrator = IntegratorKind::heun;
-    o.init = "fibonacci";
+    SphOptions o =
+        kinsph_test::fixed_wendland(N, std::sqrt(neighbours / (2.0 * static_cast<double>(N))), IntegratorKind::heun);
     o.auto_step = true;
-    SphSolver s(model, o);
-    s.on_warning = {};
-    return sample_second_moments(s, t_end);
+    return kinsph_test::sph_trajectory(model, o, t_end);
   };
   const auto r1 = sph(500), r2 = sph(1000), r4 = sph(2000);
   const double pair_coarse = rms_uu_error(richardson_extrapolate(r1, 500, r2, 1000), oracle);
