@@ -36,6 +36,12 @@ inline void kernel_and_slope(KernelKind kind, double theta, double cos_half, dou
       dk_dtheta = WendlandKernel::derivative(q) * cos_half / std::sin(h);
       return;
     }
+    case KernelKind::wendland_c4: {
+      const double q = 2.0 * std::sin(0.5 * theta) / std::sin(h);
+      k = WendlandC4Kernel::value(q);
+      dk_dtheta = WendlandC4Kernel::derivative(q) * cos_half / std::sin(h);
+      return;
+    }
     case KernelKind::cusp:
     default:
       k = CuspKernel::value(theta / h);

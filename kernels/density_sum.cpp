@@ -10,8 +10,8 @@
 namespace kinsph {
 
 DensityEstimator::DensityEstimator(KernelKind kind) : kind_(kind), functions_(&pair_sums::best_range_functions()) {
-  if (kind != KernelKind::cusp && kind != KernelKind::spline && kind != KernelKind::wendland)
-    throw_invalid("kind", static_cast<int>(kind), "cusp, spline or wendland");
+  if (kind != KernelKind::cusp && kind != KernelKind::spline && !is_chordal(kind))
+    throw_invalid("kind", static_cast<int>(kind), "cusp, spline, wendland or wendland-c4");
 }
 
 void DensityEstimator::use_baseline_instructions(bool on) {
@@ -40,7 +40,7 @@ void DensityEstimator::prepare(const ParticleStore& store) {
   prepared_version_ = store.version();
   scale_weight_.resize(2 * n);
   const double inv_2n = 0.5 / static_cast<double>(n);
-  const bool chordal = kind_ == KernelKind::wendland;
+  const bool chordal = is_chordal(kind_);
   // q = θ/h (cusp, spline) or chord/sin h (Wendland: ∂K/∂q / chord = −5(1 − q/2)³ / sin h).
   auto constants = [&](double h, double* sw) {
     sw[0] = chordal ? 1.0 / std::sin(h) : 1.0 / h;
@@ -72,6 +72,8 @@ const pair_sums::ShapeFunctions& DensityEstimator::shape_functions() const noexc
       return functions_->spline;
     case KernelKind::wendland:
       return functions_->wendland;
+    case KernelKind::wendland_c4:
+      return functions_->wendland_c4;
     case KernelKind::cusp:
     default:
       return functions_->cusp;

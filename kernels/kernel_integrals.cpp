@@ -38,6 +38,9 @@
 //   ∫ K f(cosθ) dA = 2π sin²h Σ_j f_j sin^(2j)h M^W_(2j+1),  f(1 − y/2) = Σ_j f_j y^j,
 //   M^W_m = ∫_0^2 (1 − q/2)⁴(1 + 2q) q^m dq = 24·2^(m+1) m!/(m+5)! · (1 + 4(m+1)/(m+6)),
 // so A = 2π sin²h M^W_1 = (4π/7) sin²h, and every moment is a short polynomial in sin²h.
+// Wendland C4, K = (1 − q/2)⁶(1 + 3q + 35q²/12), by the same Beta integrals:
+//   M^W4_m = 720·2^(m+1) m!/(m+7)! · (1 + 6(m+1)/(m+8) + (35/3)(m+1)(m+2)/((m+8)(m+9))),
+// A = (4π/9) sin²h.
 //
 // Fourth-moment coefficients from the components in the frame (n, e1, e2):
 //   T_nnnn = a + 6b + 3c = μ4,  T_nn11 = b + c = ⟨cos²θ sin²θ⟩/2,  T_1111 = 3c = (3/8)⟨sin⁴θ⟩,
@@ -171,24 +174,31 @@ std::array<double, W> polar_integrals(KernelKind kind, const std::array<SineWeig
   return h < kernel_series_switch_width ? series_integrals(kind, weights, h) : closed_integrals(kind, weights, h);
 }
 
-double wendland_power_moment(int m) {
-  // 24·2^(m+1) m!/(m+5)! (1 + 4(m+1)/(m+6))
+double wendland_power_moment(KernelKind kind, int m) {
   const double d = m;
+  if (kind == KernelKind::wendland_c4) {
+    // 720·2^(m+1) m!/(m+7)! (1 + 6(m+1)/(m+8) + (35/3)(m+1)(m+2)/((m+8)(m+9)))
+    const double beta = 720.0 / ((d + 1) * (d + 2) * (d + 3) * (d + 4) * (d + 5) * (d + 6) * (d + 7));
+    return std::ldexp(beta, m + 1) *
+           (1.0 + 6.0 * (d + 1) / (d + 8) + (35.0 / 3.0) * (d + 1) * (d + 2) / ((d + 8) * (d + 9)));
+  }
+  // 24·2^(m+1) m!/(m+5)! (1 + 4(m+1)/(m+6))
   const double beta = 24.0 / ((d + 1) * (d + 2) * (d + 3) * (d + 4) * (d + 5));
   return std::ldexp(beta, m + 1) * (1.0 + 4.0 * (d + 1) / (d + 6));
 }
 
-// ⟨f⟩ for the Wendland kernel, f given by its coefficients in y = chord².
+// ⟨f⟩ for a Wendland kernel, f given by its coefficients in y = chord².
 template <std::size_t N>
-double wendland_average(const double (&f)[N], double s2) {
+double wendland_average(KernelKind kind, const double (&f)[N], double s2) {
   double sum = 0.0, sj = 1.0;
-  for (std::size_t j = 0; j < N; ++j, sj *= s2) sum += f[j] * sj * wendland_power_moment(2 * static_cast<int>(j) + 1);
-  return sum / wendland_power_moment(1);
+  for (std::size_t j = 0; j < N; ++j, sj *= s2)
+    sum += f[j] * sj * wendland_power_moment(kind, 2 * static_cast<int>(j) + 1);
+  return sum / wendland_power_moment(kind, 1);
 }
 
-double wendland_normalisation(double s2) { return two_pi * s2 * wendland_power_moment(1); }
+double wendland_normalisation(KernelKind kind, double s2) { return two_pi * s2 * wendland_power_moment(kind, 1); }
 
-KernelMoments wendland_moments(double h) {
+KernelMoments wendland_moments(KernelKind kind, double h) {
   const double s = std::sin(h), s2 = s * s;
   // f(cosθ) as polynomials in y, cosθ = 1 − y/2, sin²θ = y − y²/4.
   constexpr double cos2[] = {1.0, -1.0, 0.25};
@@ -198,11 +208,11 @@ KernelMoments wendland_moments(double h) {
   constexpr double b[] = {0.0, 0.5, -0.75, 5.0 / 16, -5.0 / 128};
   constexpr double c[] = {0.0, 0.0, 0.125, -0.0625, 1.0 / 128};
   KernelMoments m{};
-  m.normalisation = wendland_normalisation(s2);
-  m.alpha = wendland_average(cos2, s2);
-  m.beta = 0.5 * wendland_average(sin2, s2);
-  m.mu4 = wendland_average(cos4, s2);
-  m.fourth = {wendland_average(p4, s2), wendland_average(b, s2), wendland_average(c, s2)};
+  m.normalisation = wendland_normalisation(kind, s2);
+  m.alpha = wendland_average(kind, cos2, s2);
+  m.beta = 0.5 * wendland_average(kind, sin2, s2);
+  m.mu4 = wendland_average(kind, cos4, s2);
+  m.fourth = {wendland_average(kind, p4, s2), wendland_average(kind, b, s2), wendland_average(kind, c, s2)};
   return m;
 }
 
@@ -230,8 +240,8 @@ SecondMoments polar_second_moments(KernelKind kind, double h) {
 
 SecondMoments kernel_second_moments(KernelKind kind, double h) {
   check_width(h);
-  if (kind == KernelKind::wendland) {
-    const KernelMoments m = wendland_moments(h);
+  if (is_chordal(kind)) {
+    const KernelMoments m = wendland_moments(kind, h);
     return {m.alpha, m.beta};
   }
   return polar_second_moments(kind, h);
@@ -239,14 +249,14 @@ SecondMoments kernel_second_moments(KernelKind kind, double h) {
 
 KernelMoments kernel_moments(KernelKind kind, double h) {
   check_width(h);
-  return kind == KernelKind::wendland ? wendland_moments(h) : polar_moments(kind, h);
+  return is_chordal(kind) ? wendland_moments(kind, h) : polar_moments(kind, h);
 }
 
 double kernel_normalisation(KernelKind kind, double h) {
   check_width(h);
-  if (kind == KernelKind::wendland) {
+  if (is_chordal(kind)) {
     const double s = std::sin(h);
-    return wendland_normalisation(s * s);
+    return wendland_normalisation(kind, s * s);
   }
   return two_pi * polar_integrals(kind, std::array<SineWeight, 1>{weight_one}, h)[0];
 }

@@ -2,7 +2,7 @@
 // Exact integrals of the smoothing kernels over the unit sphere (paper Eqs. 8 and 10, §5.6).
 // Every function takes the width h with 0 < h ≤ π/2 (support cap θ < 2h within a hemisphere
 // pair) and throws InvalidArgument("h") otherwise. θ is measured from the kernel's centre n,
-// W = K/A, and for the Wendland kernel K is evaluated in its chord variable (wendland_kernel.hpp).
+// W = K/A, and for the Wendland kernels K is evaluated in its chord variable (wendland_kernel.hpp).
 //
 // Accuracy: relative error ≲ 2e-14 for every h in (0, π/2] (measured against 32-digit quadrature:
 // worst 1.3e-14, the spline's c at h = 0.85; a = ⟨P₄⟩ changes sign and is good to 5e-16 absolute).
@@ -21,7 +21,7 @@ namespace kinsph {
 /// Below this width the cusp/spline integrals use their power series, at and above it the closed form.
 inline constexpr double kernel_series_switch_width = 0.8;
 
-/// A(h) = 2π ∫_0^{2h} K(θ/h) sinθ dθ (Wendland: ∫ K(q(θ)) dA = (4π/7) sin²h).
+/// A(h) = 2π ∫_0^{2h} K(θ/h) sinθ dθ (Wendland: ∫ K(q(θ)) dA = (4π/7) sin²h; C4: (4π/9) sin²h).
 double kernel_normalisation(KernelKind kind, double h);
 /// α(h) = ∫ W cos²θ dA.
 double kernel_second_moment(KernelKind kind, double h);

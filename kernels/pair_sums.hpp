@@ -11,7 +11,9 @@
 //                q = θ/h_j, K(q), −K'(q);
 //                gradient weight −K'(q)·w_j/(h_j sin θ), sin θ = √(c² − c⁴/4)  (2 √, 1 ÷);
 //   wendland:    q = c/sin h_j, K(q) = (1−q/2)^4(1+2q); its gradient weight 5(1−q/2)^3·w_j/sin²h_j
-//                has no 1/c singularity and needs neither asin nor a division (1 √).
+//                has no 1/c singularity and needs neither asin nor a division (1 √);
+//   wendland-c4: the same q, K(q) = (1−q/2)^6(1+3q+35q²/12), gradient weight
+//                (14/3)(1+5q/2)(1−q/2)^5·w_j/sin²h_j.
 // The gradient of a pair is weight·(v − (u·v)u) with v = s·u_j, written −e + (c²/2)u (exact
 // for unit vectors since 1 − u·v = c²/2), so the sums are T = Σ weight·e and R = Σ weight·c²
 // and ∇ψ = −T + (R/2)·u — no cancellation for close pairs.
@@ -76,7 +78,7 @@ struct ShapeFunctions {
 
 /// One instruction set's sums, per kernel shape.
 struct RangeFunctions {
-  ShapeFunctions cusp, spline, wendland;
+  ShapeFunctions cusp, spline, wendland, wendland_c4;
   const char* instruction_set;
 };
 

@@ -119,8 +119,29 @@ struct SplineShape {
   }
 };
 
+// The chordal shapes take q = c/sin h_j and give K(q) and the gradient factor −K'(q)/q, which
+// the pair's gradient weight w_j·(1/sin²h_j)·(−K'(q)/q) needs (no 1/c singularity).
 struct WendlandShape {
   static constexpr bool angular = false;
+  // K = (1 − q/2)⁴(1 + 2q), −K'/q = 5(1 − q/2)³.
+  static void eval(Vec q, Vec& k, Vec& minus_dk_over_q) noexcept {
+    const Vec r = 1.0 - 0.5 * q;
+    const Vec r3 = r * r * r;
+    k = r3 * r * (1.0 + 2.0 * q);
+    minus_dk_over_q = 5.0 * r3;
+  }
+};
+
+struct WendlandC4Shape {
+  static constexpr bool angular = false;
+  // K = (1 − q/2)⁶(1 + 3q + 35q²/12), −K'/q = (14/3)(1 + 5q/2)(1 − q/2)⁵.
+  static void eval(Vec q, Vec& k, Vec& minus_dk_over_q) noexcept {
+    const Vec r = 1.0 - 0.5 * q;
+    const Vec r2 = r * r;
+    const Vec r5 = r2 * r2 * r;
+    k = r5 * r * (1.0 + q * (3.0 + (35.0 / 12.0) * q));
+    minus_dk_over_q = r5 * ((14.0 / 3.0) + (35.0 / 3.0) * q);
+  }
 };
 
 struct Accumulators {
@@ -244,11 +265,11 @@ template <class Shape, bool Gradient>
     Shape::eval(q, k, minus_dk);
     if constexpr (Gradient) g = grad_scale * minus_dk;
   } else {
-    const Vec q = c * load(inv_scale);
-    const Vec r = 1.0 - 0.5 * q;
-    const Vec r3 = r * r * r;
-    k = r3 * r * (1.0 + 2.0 * q);
-    if constexpr (Gradient) g = (5.0 * weight) * (load(inv_scale) * load(inv_scale)) * r3;
+    const Vec inv_sin = load(inv_scale);
+    const Vec q = c * inv_sin;
+    Vec minus_dk_over_q;
+    Shape::eval(q, k, minus_dk_over_q);
+    if constexpr (Gradient) g = (weight * (inv_sin * inv_sin)) * minus_dk_over_q;
   }
   acc.psi += weight * k;
   if constexpr (Gradient) {
@@ -572,4 +593,5 @@ constexpr ShapeFunctions shape_functions() {
 }
 
 inline constexpr RangeFunctions functions = {shape_functions<CuspShape>(), shape_functions<SplineShape>(),
-                                             shape_functions<WendlandShape>(), nullptr};
+                                             shape_functions<WendlandShape>(), shape_functions<WendlandC4Shape>(),
+                                             nullptr};

@@ -27,12 +27,14 @@ inline std::vector<Eigen::Matrix3d> spectral_oracle(const kinsph::DoiModel& mode
   return kinsph::sample_second_moments(oracle, t_end);
 }
 
-/// N particles at the fixed width H, Wendland kernel, Fibonacci start; the step rule is the caller's.
-inline kinsph::SphOptions fixed_wendland(std::size_t N, double H, kinsph::IntegratorKind integrator) {
+/// N particles at the fixed width H, a Wendland kernel (C2 unless told), Fibonacci start; the step
+/// rule is the caller's.
+inline kinsph::SphOptions fixed_wendland(std::size_t N, double H, kinsph::IntegratorKind integrator,
+                                         kinsph::KernelKind kernel = kinsph::KernelKind::wendland) {
   kinsph::SphOptions o;
   o.N = N;
   o.H = H;
-  o.kernel = kinsph::KernelKind::wendland;
+  o.kernel = kernel;
   o.width = kinsph::WidthMode::fixed;
   o.integrator = integrator;
   o.init = "fibonacci";

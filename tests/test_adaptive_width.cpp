@@ -13,7 +13,7 @@
 using namespace kinsph;
 
 TEST_CASE("the rule meets h(psi_iso) = H and h(psi_min) = pi/4 and is monotone") {
-  for (KernelKind kind : {KernelKind::cusp, KernelKind::spline, KernelKind::wendland}) {
+  for (KernelKind kind : {KernelKind::cusp, KernelKind::spline, KernelKind::wendland, KernelKind::wendland_c4}) {
     for (double H : {0.15, 0.354, 0.6}) {
       const AdaptiveWidthRule rule(kind, H, 289);
       CHECK(rule.h_max == std::numbers::pi / 4);
@@ -38,7 +38,7 @@ TEST_CASE("the rule meets h(psi_iso) = H and h(psi_min) = pi/4 and is monotone")
 }
 
 TEST_CASE("psi_min is the density a lone particle gives itself at h_max, for N particles") {
-  for (KernelKind kind : {KernelKind::cusp, KernelKind::spline, KernelKind::wendland}) {
+  for (KernelKind kind : {KernelKind::cusp, KernelKind::spline, KernelKind::wendland, KernelKind::wendland_c4}) {
     ParticleStore lone(1);
     lone.x[0] = 0.6, lone.y[0] = 0.0, lone.z[0] = 0.8;
     lone.set_uniform_width(std::numbers::pi / 4);

@@ -92,7 +92,7 @@ TEST_CASE("every sub-command answers --help and -h with its own usage; --version
     }
   const auto help = run("run --help");
   // The choices in the usage come from the same tables that parse them.
-  for (const char* choice : {"cusp|spline|wendland", "euler|heun|rk4|adaptive", "previous|fixed|lagged"})
+  for (const char* choice : {"cusp|spline|wendland|wendland-c4", "euler|heun|rk4|adaptive", "previous|fixed|lagged"})
     CHECK_MESSAGE(help.out.find(choice) != std::string::npos, choice);
   // Each option with its meaning, allowed values and each method's own default (the structs').
   CHECK(help.out.find("--N: particles (sph) or rods (bd)\n      allowed: an integer in [1, 2^31]; default: sph 289, bd 100000") !=

@@ -15,7 +15,8 @@ using namespace kinsph;
 
 namespace {
 
-constexpr KernelKind all_kinds[] = {KernelKind::cusp, KernelKind::spline, KernelKind::wendland};
+constexpr KernelKind all_kinds[] = {KernelKind::cusp, KernelKind::spline, KernelKind::wendland,
+                                    KernelKind::wendland_c4};
 
 // Polar grid about n covering the support of the kernel at n and of its ghost: Gauss–Legendre
 // in θ on [0, h] and [h, 2h] (the pieces on which K(θ/h) sin θ is smooth for every kernel; the

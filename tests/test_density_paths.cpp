@@ -22,7 +22,8 @@ using namespace kinsph;
 
 namespace {
 
-constexpr KernelKind all_kinds[] = {KernelKind::cusp, KernelKind::spline, KernelKind::wendland};
+constexpr KernelKind all_kinds[] = {KernelKind::cusp, KernelKind::spline, KernelKind::wendland,
+                                    KernelKind::wendland_c4};
 
 // Every set the library has, on the processor it was compiled for (those this CPU runs are the
 // ones KINSPH_ISA can force: instruction_set_cap.hpp): the first is the baseline (what

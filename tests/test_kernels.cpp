@@ -30,6 +30,7 @@ double polar_quadrature(KernelKind kind, double h, const std::function<double(do
       case KernelKind::cusp: return CuspKernel::value(theta / h);
       case KernelKind::spline: return SplineKernel::value(theta / h);
       case KernelKind::wendland: return WendlandKernel::value(2 * std::sin(0.5 * theta) / std::sin(h));
+      case KernelKind::wendland_c4: return WendlandC4Kernel::value(2 * std::sin(0.5 * theta) / std::sin(h));
     }
     return 0.0;
   };
@@ -64,7 +65,8 @@ const std::vector<double>& widths() {
   return h;
 }
 
-constexpr KernelKind all_kinds[] = {KernelKind::cusp, KernelKind::spline, KernelKind::wendland};
+constexpr KernelKind all_kinds[] = {KernelKind::cusp, KernelKind::spline, KernelKind::wendland,
+                                    KernelKind::wendland_c4};
 
 double relative(double value, double ref) { return std::abs(value - ref) / std::abs(ref); }
 
@@ -112,7 +114,24 @@ TEST_CASE("kernel shapes: Eq. 12/13 values, compact support, continuity") {
     CHECK(CuspKernel::derivative(q) == 0.0);
     CHECK(SplineKernel::derivative(q) == 0.0);
     CHECK(WendlandKernel::derivative(q) == 0.0);
+    CHECK(WendlandC4Kernel::value(q) == 0.0);
+    CHECK(WendlandC4Kernel::derivative(q) == 0.0);
   }
+  // Wendland C4 (Wendland 1995, ψ_{3,2}(r) = (1 − r)⁶(35r² + 18r + 3)/3 at r = q/2): the
+  // formula, and its slope against a central difference (error ≤ (δ²/6) max|K'''| = 2.1e-8 at
+  // δ = 1e-4, max|K'''| ≈ 12.6 on [0, 2]; rounding 1e-16/δ ≈ 1e-12).
+  CHECK(WendlandC4Kernel::value(0.0) == 1.0);
+  for (double q = 0.0; q < 2.0; q += 1.0 / 64) {
+    const double r = q / 2;
+    CHECK(std::abs(WendlandC4Kernel::value(q) - std::pow(1 - r, 6) * (35 * r * r + 18 * r + 3) / 3) <= 1e-15);
+    const double d = 1e-4;
+    const double fd = (WendlandC4Kernel::value(q + d) - WendlandC4Kernel::value(q - d)) / (2 * d);
+    if (q > d) CHECK(std::abs(WendlandC4Kernel::derivative(q) - fd) <= 2.2e-8);
+  }
+  // At the edge K(2 − ε) = (56/3)(ε/2)⁶ (1 + O(ε)) and K'(2 − ε) = −56 (ε/2)⁵ (1 + O(ε)).
+  const double eps = 1e-3, e2 = eps / 2;
+  CHECK(WendlandC4Kernel::value(2.0 - eps) == doctest::Approx(56.0 / 3 * std::pow(e2, 6)).epsilon(5 * eps));
+  CHECK(WendlandC4Kernel::derivative(2.0 - eps) == doctest::Approx(-56 * std::pow(e2, 5)).epsilon(5 * eps));
   // Spline joint: value and slope agree from both sides to rounding.
   const double below = std::nextafter(1.0, 0.0);
   CHECK(SplineKernel::value(below) == doctest::Approx(SplineKernel::value(1.0)).epsilon(1e-15));
@@ -217,6 +236,9 @@ TEST_CASE("small-h limits: the flat-plane normalisations and α → 1 − h²·c
   const double h = 1e-4;
   CHECK(kernel_normalisation(KernelKind::cusp, h) == doctest::Approx(2 * pi / 5 * h * h).epsilon(1e-8));
   CHECK(kernel_normalisation(KernelKind::wendland, h) == doctest::Approx(4 * pi / 7 * std::sin(h) * std::sin(h)).epsilon(1e-15));
+  // C4: ∫_0^2 (1 − q/2)⁶(1 + 3q + 35q²/12) q dq = 1/14 + 2/21 + 1/18 = 2/9 (Beta integrals).
+  CHECK(kernel_normalisation(KernelKind::wendland_c4, h) ==
+        doctest::Approx(4 * pi / 9 * std::sin(h) * std::sin(h)).epsilon(1e-15));
   // Spline: ∫_0^1 (1 − 1.5q² + .75q³) q + ∫_1^2 (2 − q)³ q/4 = (1/2 − 3/8 + 3/20) + 3/80 = 0.3125 → A ≈ 2π·0.3125 h².
   CHECK(kernel_normalisation(KernelKind::spline, h) == doctest::Approx(2 * pi * 0.3125 * h * h).epsilon(1e-8));
 }

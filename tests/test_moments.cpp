@@ -19,7 +19,7 @@ using namespace kinsph;
 
 TEST_CASE("one particle: alpha nn + beta (I - nn) and the axisymmetric fourth moment") {
   std::mt19937_64 rng(1);
-  for (KernelKind kind : {KernelKind::cusp, KernelKind::spline, KernelKind::wendland}) {
+  for (KernelKind kind : {KernelKind::cusp, KernelKind::spline, KernelKind::wendland, KernelKind::wendland_c4}) {
     for (double h : {0.05, 0.3, std::numbers::pi / 4}) {
       ParticleStore s;
       test::sample_uniform(s, 1, rng());
@@ -41,7 +41,7 @@ TEST_CASE("one particle: alpha nn + beta (I - nn) and the axisymmetric fourth mo
 TEST_CASE("Eq. 10 equals the quadrature of uu psi for single kernels") {
   std::mt19937_64 rng(2);
   std::vector<double> tx, tw;
-  for (KernelKind kind : {KernelKind::cusp, KernelKind::spline, KernelKind::wendland}) {
+  for (KernelKind kind : {KernelKind::cusp, KernelKind::spline, KernelKind::wendland, KernelKind::wendland_c4}) {
     ParticleStore s;
     test::sample_uniform(s, 1, rng());
     const double h = 0.37;

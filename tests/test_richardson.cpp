@@ -197,3 +197,26 @@ TEST_CASE("richardson_extrapolate_quadratic: SPH with fixed Wendland widths, the
   CHECK(pair_coarse > 2.5 * pair_fine);
   CHECK(triple < 0.5 * pair_fine);
 }
+
+TEST_CASE("richardson: the Wendland C4 kernel's (N, 2N) pair leaves less than the C2 kernel's") {
+  // The reason the C4 kernel is offered: at a fixed neighbour count both kernels' errors are
+  // a·H² + b·H⁴ + d, the pair removes a·H² whatever a is, and what it leaves — the H⁴ term and the
+  // discrete sum's part d — is smaller for the smoother kernel. The mixed flow at 200 neighbours,
+  // Heun at 0.8 × the stable step before every step, the pair (500, 1000): one inequality, which
+  // fails if the smoother kernel buys nothing (1.3× here; 2.0× for the Euler pairs to t = 6).
+  const DoiModel model = kinsph_test::mixed_flow();
+  const double t_end = 3.0, neighbours = 200;
+  const auto oracle = kinsph_test::spectral_oracle(model, t_end);
+  auto pair_error = [&](KernelKind kernel) {
+    auto sph = [&](std::size_t N) {
+      SphOptions o = kinsph_test::fixed_wendland(N, std::sqrt(neighbours / (2.0 * static_cast<double>(N))),
+                                                 IntegratorKind::heun, kernel);
+      o.auto_step = true;
+      return kinsph_test::sph_trajectory(model, o, t_end);
+    };
+    return rms_uu_error(richardson_extrapolate(sph(500), 500, sph(1000), 1000), oracle);
+  };
+  const double c2 = pair_error(KernelKind::wendland), c4 = pair_error(KernelKind::wendland_c4);
+  MESSAGE("pair (500, 1000) RMS errors: C2 " << c2 << ", C4 " << c4);
+  CHECK(c4 < c2);
+}

@@ -66,7 +66,7 @@ void bind_sph_options(py::module_& m) {
         py::arg("seed") = 1, py::arg("init") = "isotropic",
         py::arg("mean_field") = "kernel", py::arg("pilot") = "previous",
         "N particles; H the mean (adaptive) or fixed kernel width in (0, pi/4]; width adaptive|fixed;\n"
-        "kernel cusp|spline|wendland; search cells|projection|brute; integrator euler|heun|rk4|adaptive;\n"
+        "kernel cusp|spline|wendland|wendland-c4; search cells|projection|brute; integrator euler|heun|rk4|adaptive;\n"
         "dt the step (the first trial step of adaptive), or \"auto\": step_safety (in (0, 1]) times the\n"
         "stable-step estimate before every step, following the widths; tol the local error of adaptive; seed of the\n"
         "initial particles; init isotropic|fibonacci|nematic-x|nematic-y|nematic-z; mean_field\n"
@@ -81,7 +81,7 @@ void bind_sph_options(py::module_& m) {
       .def_readonly("seed", &SphOptions::seed)
       .def_readonly("init", &SphOptions::init);
   def_choice(c, "width", &SphOptions::width, "adaptive | fixed");
-  def_choice(c, "kernel", &SphOptions::kernel, "cusp | spline | wendland");
+  def_choice(c, "kernel", &SphOptions::kernel, "cusp | spline | wendland | wendland-c4");
   def_choice(c, "search", &SphOptions::search, "cells | projection | brute");
   def_choice(c, "integrator", &SphOptions::integrator, "euler | heun | rk4 | adaptive");
   def_choice(c, "mean_field", &SphOptions::mean_field, "kernel | particles");

@@ -9,6 +9,7 @@ double kernel_diffusion_rate_constant(KernelKind kind) {
     case KernelKind::cusp: return 2.5695;
     case KernelKind::spline: return 2.2121;
     case KernelKind::wendland: return 2.5445;
+    case KernelKind::wendland_c4: return 3.3570;
   }
   return 2.5695;
 }

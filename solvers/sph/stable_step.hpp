@@ -7,7 +7,8 @@
 // Fourier (Hankel) transform normalised to Ŵ(0) = 1 (the sphere is locally a plane at the
 // kernel scale). The fastest mode decays at λ_max = c_K / h², with
 // c_K = max_q q² Ŵ(q): 2.5695 (cusp, at q ≈ 2.65), 2.2121 (spline, q ≈ 2.40),
-// 2.5445 (Wendland, q ≈ 2.60) — tests/test_stable_step.cpp recomputes them by quadrature.
+// 2.5445 (Wendland, q ≈ 2.60), 3.3570 (Wendland C4, q ≈ 2.97: the smoother kernel passes
+// more of the short waves) — tests/test_stable_step.cpp recomputes them by quadrature.
 // An explicit method with real stability interval [−r, 0] is stable for dt·λ_max ≤ r; the
 // smallest width sets it: dt_max = r h_min² / c_K. The flow and mean-field drift contract the
 // large-scale orientation mode at rate μ_max − μ_min of sym(κ + 3U S); the fastest diffusive mode
