@@ -49,6 +49,41 @@ TEST_CASE("richardson: bad arguments name the parameter") {
   }
 }
 
+TEST_CASE("extrapolate_runs: each model is its function, and the run count is the model's") {
+  // Three series of known expansions, exact for the model that matches each.
+  Eigen::Matrix3d X, A, B;
+  X << 0.5, 0.1, 0, 0.1, 0.3, 0.02, 0, 0.02, 0.2;
+  A << 1, -2, 0.5, -2, 3, 0, 0.5, 0, -4;
+  B << -3, 1, 0, 1, 2, 0.7, 0, 0.7, 1;
+  const std::array<double, 3> n{300, 600, 1200};
+  auto series = [&](auto error) {
+    std::vector<std::vector<Eigen::Matrix3d>> runs;
+    for (double m : n) runs.push_back({Eigen::Matrix3d(X + error(m))});
+    return runs;
+  };
+  const auto quadratic = series([&](double m) { return Eigen::Matrix3d(A / m + B / (m * m)); });
+  const auto log_model = series([&](double m) { return Eigen::Matrix3d((A + B * std::log(m)) / m); });
+  const auto pair = series([&](double m) { return Eigen::Matrix3d(A / m); });
+  // Round-off: entries of order 1 through weights of absolute sum ≤ 9.
+  CHECK((extrapolate_runs(quadratic, n, ExtrapolationModel::quadratic)[0] - X).norm() < 1e-13);
+  CHECK((extrapolate_runs(log_model, n, ExtrapolationModel::log)[0] - X).norm() < 1e-13);
+  const std::vector<std::vector<Eigen::Matrix3d>> two(pair.begin(), pair.begin() + 2);
+  CHECK((extrapolate_runs(two, std::span(n).first(2), ExtrapolationModel::pair)[0] - X).norm() < 1e-13);
+  auto parameter_of = [](auto&& call) {
+    try {
+      call();
+    } catch (const InvalidArgument& e) {
+      return e.parameter();
+    }
+    return std::string("none");
+  };
+  CHECK(parameter_of([&] { extrapolate_runs(two, n, ExtrapolationModel::pair); }) == "n");
+  CHECK(parameter_of([&] { extrapolate_runs(quadratic, n, ExtrapolationModel::pair); }) == "runs");
+  CHECK(parameter_of([&] { extrapolate_runs(two, std::span(n).first(2), ExtrapolationModel::log); }) == "runs");
+  CHECK(extrapolation_model_names.parse("log") == ExtrapolationModel::log);
+  CHECK(parameter_of([] { extrapolation_model_names.parse("cubic"); }) == "model");
+}
+
 TEST_CASE("richardson: SPH with fixed Wendland widths at 100 neighbours: error ∝ 1/N, removed by the (N, 2N) pair") {
   // A flow with strain and rotation (mixed κ, U = 3, isotropic start, t ≤ 3): a weakly ordered
   // state where the fixed widths resolve ψ everywhere. Heun at half the stable step: its O(dt²)

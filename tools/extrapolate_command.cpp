@@ -79,12 +79,12 @@ int extrapolate_command(Options& o) {
       std::printf("\n");
     }
   }
+  std::vector<std::vector<Eigen::Matrix3d>> trajectories;
+  std::vector<double> resolutions;
+  for (const Level& level : levels) trajectories.push_back(level.uu), resolutions.push_back(level.N);
   const std::vector<Eigen::Matrix3d> x =
-      runs == 2 ? richardson_extrapolate(levels[0].uu, levels[0].N, levels[1].uu, levels[1].N)
-      : error_model == "log"
-          ? richardson_extrapolate_log(levels[0].uu, levels[0].N, levels[1].uu, levels[1].N, levels[2].uu, levels[2].N)
-          : richardson_extrapolate_quadratic(levels[0].uu, levels[0].N, levels[1].uu, levels[1].N, levels[2].uu,
-                                             levels[2].N);
+      extrapolate_runs(trajectories, resolutions,
+                       runs == 2 ? ExtrapolationModel::pair : extrapolation_model_names.parse(error_model));
   if (!quiet)
     std::printf("extrapolated: final S %.6f; RMS |d<uu>|_F from the N = %.0f run %.3e (an estimate of that run's error)\n",
                 scalar_order_parameter(x.back()), levels.back().N, rms_uu_error(x, levels.back().uu));

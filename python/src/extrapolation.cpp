@@ -27,19 +27,9 @@ std::vector<Eigen::Matrix3d> unstack_3x3(const py::array_t<double, py::array::c_
 
 py::array_t<double> extrapolate(const std::vector<py::array_t<double, py::array::c_style | py::array::forcecast>>& uu,
                                 const std::vector<double>& N, const std::string& model) {
-  if (uu.size() != N.size())
-    throw_invalid("N", std::to_string(N.size()) + " values", "one per run (" + std::to_string(uu.size()) + " runs)");
   std::vector<std::vector<Eigen::Matrix3d>> runs;
   for (const auto& a : uu) runs.push_back(unstack_3x3(a, "uu"));
-  if (runs.size() == 2) {
-    if (model != "pair") throw_invalid("model", model, "\"pair\" for two runs");
-    return stack_3x3(richardson_extrapolate(runs[0], N[0], runs[1], N[1]));
-  }
-  if (runs.size() != 3) throw_invalid("uu", std::to_string(runs.size()) + " runs", "2 or 3 runs");
-  if (model == "quadratic")
-    return stack_3x3(richardson_extrapolate_quadratic(runs[0], N[0], runs[1], N[1], runs[2], N[2]));
-  if (model == "log") return stack_3x3(richardson_extrapolate_log(runs[0], N[0], runs[1], N[1], runs[2], N[2]));
-  throw_invalid("model", model, "\"quadratic\" or \"log\" for three runs");
+  return stack_3x3(extrapolate_runs(runs, N, extrapolation_model_names.parse(model)));
 }
 
 }  // namespace

@@ -69,4 +69,21 @@ std::vector<Eigen::Matrix3d> richardson_extrapolate_quadratic(std::span<const Ei
   return extrapolate_three(coarse, n_coarse, medium, n_medium, fine, n_fine, [](double x) { return x * x; });
 }
 
+std::vector<Eigen::Matrix3d> extrapolate_runs(std::span<const std::vector<Eigen::Matrix3d>> runs,
+                                              std::span<const double> n, ExtrapolationModel model) {
+  if (n.size() != runs.size())
+    throw_invalid("n", std::to_string(n.size()) + " values", "one per run (" + std::to_string(runs.size()) + " runs)");
+  const std::size_t wanted = model == ExtrapolationModel::pair ? 2 : 3;
+  if (runs.size() != wanted)
+    throw_invalid("runs", std::to_string(runs.size()) + " runs",
+                  std::to_string(wanted) + " for the model " + extrapolation_model_names.name(model));
+  switch (model) {
+    case ExtrapolationModel::pair: return richardson_extrapolate(runs[0], n[0], runs[1], n[1]);
+    case ExtrapolationModel::quadratic:
+      return richardson_extrapolate_quadratic(runs[0], n[0], runs[1], n[1], runs[2], n[2]);
+    case ExtrapolationModel::log: return richardson_extrapolate_log(runs[0], n[0], runs[1], n[1], runs[2], n[2]);
+  }
+  return {};
+}
+
 }  // namespace kinsph

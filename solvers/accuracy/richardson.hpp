@@ -11,6 +11,8 @@
 #include <span>
 #include <vector>
 
+#include "kinsph/core/name_table.hpp"
+
 namespace kinsph {
 
 /// Sample by sample, (n₂^p X₂ − n₁^p X₁)/(n₂^p − n₁^p). InvalidArgument("samples") unless the two
@@ -45,5 +47,19 @@ std::vector<Eigen::Matrix3d> richardson_extrapolate_log(std::span<const Eigen::M
 std::vector<Eigen::Matrix3d> richardson_extrapolate_quadratic(std::span<const Eigen::Matrix3d> coarse, double n_coarse,
                                                               std::span<const Eigen::Matrix3d> medium, double n_medium,
                                                               std::span<const Eigen::Matrix3d> fine, double n_fine);
+
+/// How runs at several resolutions are combined: two in 1/n (`pair`, p = 1), or three in 1/n and
+/// 1/n² (`quadratic`) or in (a + b ln n)/n (`log`).
+enum class ExtrapolationModel { pair, quadratic, log };
+inline constexpr NameTable<ExtrapolationModel, 3> extrapolation_model_names{
+    "model",
+    {{{ExtrapolationModel::pair, "pair"}, {ExtrapolationModel::quadratic, "quadratic"}, {ExtrapolationModel::log, "log"}}}};
+
+/// The runs at n[0] < n[1] (< n[2]) combined by `model` (the functions above): what the command
+/// line (`kinsph extrapolate`) and the Python binding share. InvalidArgument("n") unless there is
+/// one n per run, ("runs") unless their number is the model's (2 for `pair`, 3 for the others),
+/// and as the functions above.
+std::vector<Eigen::Matrix3d> extrapolate_runs(std::span<const std::vector<Eigen::Matrix3d>> runs,
+                                              std::span<const double> n, ExtrapolationModel model);
 
 }  // namespace kinsph
