@@ -45,8 +45,9 @@ std::vector<Eigen::Matrix3d> read_uu(const std::string& path) {
 
 TEST_CASE("extrapolate: the library's triple of the same runs, and closer to the oracle than the finest run") {
   using namespace kinsph;
-  // The mixed flow of test_richardson, to t = 3, at the command's defaults: fixed Wendland widths,
-  // N = 500, H = 0.4472135955 (200 neighbours), Fibonacci start, Euler with --dt auto.
+  // The mixed flow of test_richardson, to t = 3, at the command's defaults: fixed widths of the
+  // Wendland C4 kernel, N = 500, H = 0.4472135955 (200 neighbours), Fibonacci start, Euler with
+  // --dt auto.
   const DoiModel model = kinsph_test::mixed_flow();
   const double t_end = 3.0, H1 = 0.4472135955;
   const std::string csv = kScratch + "/x.csv";
@@ -60,7 +61,8 @@ TEST_CASE("extrapolate: the library's triple of the same runs, and closer to the
   std::vector<std::vector<Eigen::Matrix3d>> runs;
   for (const double N : {500.0, 1000.0, 2000.0}) {
     // H as the command scales it: H₁·√(N₁/N), bit for bit.
-    SphOptions o = kinsph_test::fixed_wendland(static_cast<std::size_t>(N), H1 * std::sqrt(500.0 / N), IntegratorKind::euler);
+    SphOptions o = kinsph_test::fixed_wendland(static_cast<std::size_t>(N), H1 * std::sqrt(500.0 / N),
+                                               IntegratorKind::euler, KernelKind::wendland_c4);
     o.auto_step = true;
     runs.push_back(kinsph_test::sph_trajectory(model, o, t_end));
   }
@@ -74,9 +76,10 @@ TEST_CASE("extrapolate: the library's triple of the same runs, and closer to the
   MESSAGE("RMS errors: N = 2000 " << e_fine << ", extrapolated " << e_x);
   // The finest run's error is mostly the H² bias and Euler's O(dt) term, both ∝ 1/N (it halves
   // per doubling: docs/benchmarks.md), which the triple removes with the H⁴ term, leaving the
-  // neighbour-count part and O(1/N³). Asked: 3× (measured 4.0×). The neighbour-count part at 200
-  // neighbours (≈ 1.4e-4 in the pairs of docs/benchmarks.md) is 6 % of the finest run's error
-  // here, so the bound fails only if the triple stops removing the 1/N and 1/N² terms.
+  // neighbour-count part and O(1/N³). Asked: 3× (measured 10.7×; 4.0× with the C2 kernel). The
+  // neighbour-count part at 200 neighbours (below the 6.8e-5 of the C4 pair (2000, 4000) in
+  // docs/benchmarks.md) is under 4 % of the finest run's error here, so the bound fails only if the
+  // triple stops removing the 1/N and 1/N² terms.
   CHECK(e_x < e_fine / 3);
 }
 

@@ -203,9 +203,10 @@ void apply_defaults(Options& o, const std::string& method, const std::string& co
   if (command == "extrapolate") {
     // The configuration whose error has the structure the extrapolation removes: fixed Wendland
     // widths at 200 neighbours (2NH²) from a deterministic start (a random one's noise is not a
-    // series in 1/N).
+    // series in 1/N); the C4 kernel, whose pairs and triples leave 2–6× less than the C2 kernel's
+    // in weakly ordered flows (docs/benchmarks.md, "SPH convergence", 5.).
     for (const auto& [k, v] : std::vector<std::pair<const char*, const char*>>{
-             {"kernel", "wendland"}, {"width", "fixed"}, {"init", "fibonacci"}, {"N", "500"}, {"H", "0.4472135955"}})
+             {"kernel", "wendland-c4"}, {"width", "fixed"}, {"init", "fibonacci"}, {"N", "500"}, {"H", "0.4472135955"}})
       o.set_default(k, v);
   }
   // Each method's defaults, written as text from its options struct so that the summary records
