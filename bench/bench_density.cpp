@@ -99,7 +99,7 @@ void report(benchmark::State& st, std::uint64_t pairs_per_pass, int threads, con
 }
 
 // The particle sums of one pass, fused ψ + ∇ψ or ψ alone (the pilot pass of adaptive widths).
-// args: N, threads, kernel (0 cusp, 1 spline, 2 wendland), instruction set (0 the automatic
+// args: N, threads, kernel (0 cusp, 1 spline, 2 wendland, 3 wendland-c4), instruction set (0 the automatic
 // choice, capped by KINSPH_ISA; 1 sse2); the label names the set that ran.
 template <bool Gradient>
 void particle_sums(benchmark::State& st) {
@@ -144,7 +144,8 @@ void BM_density_gradient_scalar_reference(benchmark::State& st) {
 // runs, forced, one thread, every kernel, through the particle sums (queries in groups where the
 // set groups them) and through the point sums at the particles' own positions (the same pairs),
 // shuffled, either all in one call (`points`: grouped again in locality order) or one point per
-// call (`single`: every query alone, the call's own overhead included). args: N, kernel, set
+// call (`single`: every query alone, the call's own overhead included). args: N, kernel (as
+// BM_density_gradient's), set
 // (0 sse2, 1 avx2, 2 avx512), path (0 particles, 1 points, 2 single). A set the CPU lacks is
 // skipped with a message.
 void BM_density_gradient_set(benchmark::State& st) {
@@ -225,7 +226,7 @@ BENCHMARK(BM_density)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.05);
 BENCHMARK(BM_density_gradient_set)
-    ->ArgsProduct({{10000}, {0, 1, 2}, {0, 1, 2}, {0, 1, 2}})
+    ->ArgsProduct({{10000}, {0, 1, 2, 3}, {0, 1, 2}, {0, 1, 2}})
     ->ArgNames({"N", "kernel", "set", "path"})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)

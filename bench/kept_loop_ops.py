@@ -6,7 +6,7 @@
 For each instruction set and kernel, the fused density + gradient functions, single query
 (`accumulate<Shape, true>`) and group (`accumulate_group<Shape, true>`, where the set has one), are
 disassembled (objdump -d), its kept-pair loop found as the innermost
-backward jump that encloses the vector division (Wendland: the square root), and the
+backward jump that encloses the vector division (the Wendland kernels: the square root), and the
 instructions in it counted: FMA, multiply, add/subtract, square root and division on packed
 doubles, then spills (loads/stores on the stack) and all instructions. One pass of the loop
 handles one vector of pairs, so the lane operations per pair are the vector instructions per pass
@@ -18,7 +18,7 @@ import subprocess
 import sys
 
 SETS = {"isa_baseline": ("sse2", "xmm"), "isa_avx2": ("avx2", "ymm"), "isa_avx512": ("avx512", "zmm")}
-SHAPES = ["CuspShape", "SplineShape", "WendlandShape"]
+SHAPES = ["CuspShape", "SplineShape", "WendlandShape", "WendlandC4Shape"]
 CLASSES = {
     "fma": re.compile(r"^vf(n?)m(add|sub)\d+pd"),
     "mul": re.compile(r"^v?mulpd"),
@@ -70,7 +70,7 @@ def main(obj):
             key = next((k for k in funcs if f"{ns}::{path}<kinsph::pair_sums::{ns}::{shape}, true>" in k), None)
             if key is None:
                 continue
-            marker = r"^v?sqrtpd" if shape == "WendlandShape" else r"^v?divpd"
+            marker = r"^v?sqrtpd" if shape.startswith("Wendland") else r"^v?divpd"
             loop = kept_loop(funcs[key], marker)
             counts = {c: sum(1 for _, op, args in loop if rx.match(op) and reg in args) for c, rx in CLASSES.items()}
             spills = sum(1 for _, op, args in loop if "(%rsp" in args)

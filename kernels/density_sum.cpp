@@ -41,7 +41,7 @@ void DensityEstimator::prepare(const ParticleStore& store) {
   scale_weight_.resize(2 * n);
   const double inv_2n = 0.5 / static_cast<double>(n);
   const bool chordal = is_chordal(kind_);
-  // q = θ/h (cusp, spline) or chord/sin h (Wendland: ∂K/∂q / chord = −5(1 − q/2)³ / sin h).
+  // q = θ/h (cusp, spline) or chord/sin h (Wendland C2, C4: ∂K/∂q / chord = K'(q)/q / sin h).
   auto constants = [&](double h, double* sw) {
     sw[0] = chordal ? 1.0 / std::sin(h) : 1.0 / h;
     sw[1] = inv_2n / kernel_normalisation(kind_, h);

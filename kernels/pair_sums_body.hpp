@@ -23,7 +23,7 @@
 // fast_math.hpp in c², AVX-512 and SSE2 by Estrin, ≈ 24 FMA/mul on a chain 5 deep; AVX2 by Horner
 // in c⁴, 19 FMA on a chain 10 deep, for its 16 registers; beside √c²), sin θ =
 // √(c² − c⁴/4) and one division for w_j/(h_j sin θ), the shape (≈ 5 FMA, spline 2 blends),
-// then 5 accumulations. Wendland: no polynomial, no second sqrt, no division.
+// then 5 accumulations. Wendland C2 and C4: no angle polynomial, no second sqrt, no division.
 // The kept pairs of all of a query's ranges share one buffer, so pass 2 runs on full vectors.
 // Checked in the assembly (objdump -dr of pair_sums.cpp.o, GCC 12 -O3): the kept-pair loop
 // (inlined at each of its call sites) issues 2 vsqrtpd zmm and one vdivpd zmm per 8 pairs, keeps

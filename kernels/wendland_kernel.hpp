@@ -13,7 +13,7 @@
 // Why a second Wendland kernel: with fixed widths the error left after extrapolating in N at a
 // fixed neighbour count is the discrete sum's own (the particles' quasi-lattice against the
 // kernel's smoothness); a smoother kernel makes that part fall faster with the neighbour count,
-// at the price of a narrower effective width (its second moment ⟨q²⟩ is 0.64× the C2 kernel's).
+// at the price of a narrower effective width (its ⟨q²⟩ is 14/33 against 5/9: 0.76×, 0.87× in RMS).
 
 namespace kinsph {
 

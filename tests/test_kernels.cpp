@@ -128,10 +128,11 @@ TEST_CASE("kernel shapes: Eq. 12/13 values, compact support, continuity") {
     const double fd = (WendlandC4Kernel::value(q + d) - WendlandC4Kernel::value(q - d)) / (2 * d);
     if (q > d) CHECK(std::abs(WendlandC4Kernel::derivative(q) - fd) <= 2.2e-8);
   }
-  // At the edge K(2 − ε) = (56/3)(ε/2)⁶ (1 + O(ε)) and K'(2 − ε) = −56 (ε/2)⁵ (1 + O(ε)).
+  // At the edge K(2 − ε) = (56/3)(ε/2)⁶ (1 + O(ε)) and K'(2 − ε) = −56 (ε/2)⁵ (1 + O(ε)); as ratios,
+  // since the values (~1e-19, ~1e-15) are far below Approx's default scale of 1.
   const double eps = 1e-3, e2 = eps / 2;
-  CHECK(WendlandC4Kernel::value(2.0 - eps) == doctest::Approx(56.0 / 3 * std::pow(e2, 6)).epsilon(5 * eps));
-  CHECK(WendlandC4Kernel::derivative(2.0 - eps) == doctest::Approx(-56 * std::pow(e2, 5)).epsilon(5 * eps));
+  CHECK(WendlandC4Kernel::value(2.0 - eps) / (56.0 / 3 * std::pow(e2, 6)) == doctest::Approx(1.0).epsilon(5 * eps));
+  CHECK(WendlandC4Kernel::derivative(2.0 - eps) / (-56 * std::pow(e2, 5)) == doctest::Approx(1.0).epsilon(5 * eps));
   // Spline joint: value and slope agree from both sides to rounding.
   const double below = std::nextafter(1.0, 0.0);
   CHECK(SplineKernel::value(below) == doctest::Approx(SplineKernel::value(1.0)).epsilon(1e-15));
@@ -234,13 +235,16 @@ TEST_CASE("small-h limits: the flat-plane normalisations and α → 1 − h²·c
   // As h → 0 the cap is flat: A = 2π h² ∫_0^2 K(q) q dq (1 + O(h²)), so at h = 1e-4 the relative
   // deviation is ~h² = 1e-8. Cusp: ∫_0^2 (1 − q/2)³ q dq = 1/5. Wendland: exactly (4π/7) sin²h.
   const double h = 1e-4;
-  CHECK(kernel_normalisation(KernelKind::cusp, h) == doctest::Approx(2 * pi / 5 * h * h).epsilon(1e-8));
-  CHECK(kernel_normalisation(KernelKind::wendland, h) == doctest::Approx(4 * pi / 7 * std::sin(h) * std::sin(h)).epsilon(1e-15));
+  // Ratios: doctest::Approx's default scale of 1 would make a relative epsilon absolute here,
+  // where the values are ~1e-8.
+  CHECK(kernel_normalisation(KernelKind::cusp, h) / (2 * pi / 5 * h * h) == doctest::Approx(1.0).epsilon(1e-8));
+  CHECK(kernel_normalisation(KernelKind::wendland, h) / (4 * pi / 7 * std::sin(h) * std::sin(h)) ==
+        doctest::Approx(1.0).epsilon(1e-15));
   // C4: ∫_0^2 (1 − q/2)⁶(1 + 3q + 35q²/12) q dq = 1/14 + 2/21 + 1/18 = 2/9 (Beta integrals).
-  CHECK(kernel_normalisation(KernelKind::wendland_c4, h) ==
-        doctest::Approx(4 * pi / 9 * std::sin(h) * std::sin(h)).epsilon(1e-15));
-  // Spline: ∫_0^1 (1 − 1.5q² + .75q³) q + ∫_1^2 (2 − q)³ q/4 = (1/2 − 3/8 + 3/20) + 3/80 = 0.3125 → A ≈ 2π·0.3125 h².
-  CHECK(kernel_normalisation(KernelKind::spline, h) == doctest::Approx(2 * pi * 0.3125 * h * h).epsilon(1e-8));
+  CHECK(kernel_normalisation(KernelKind::wendland_c4, h) / (4 * pi / 9 * std::sin(h) * std::sin(h)) ==
+        doctest::Approx(1.0).epsilon(1e-15));
+  // Spline: ∫_0^1 (1 − 1.5q² + .75q³) q + ∫_1^2 (2 − q)³ q/4 = (1/2 − 3/8 + 3/20) + 3/40 = 7/20 → A ≈ 2π·0.35 h².
+  CHECK(kernel_normalisation(KernelKind::spline, h) / (2 * pi * 0.35 * h * h) == doctest::Approx(1.0).epsilon(1e-8));
 }
 
 TEST_CASE("widths outside (0, pi/2] throw InvalidArgument(h)") {

@@ -37,8 +37,9 @@ double rate(KernelKind kind, double kappa) {
 }
 
 double rate_constant(KernelKind kind) {
-  // κ²Ŵ rises as κ² and is cut off past κ ≈ 3 (Ŵ's first zero is near 3.8 for all four shapes):
-  // one maximum in [1.5, 4], located to 1e-9 in κ, where the rate is flat to ~1e-18.
+  // κ²Ŵ rises as κ² at small κ and falls where Ŵ decays (Ŵ stays positive for the cusp and the
+  // Wendland kernels; the spline's first zero is near 5.7): its maxima lie at κ = 2.39–2.97, one
+  // in [1.5, 4], located to 1e-9 in κ, where the rate is flat to ~1e-18.
   double a = 1.5, b = 4.0;
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   while (b - a > 1e-9) {

@@ -127,7 +127,7 @@ const std::vector<CommandSpec>& command_table() {
       {"reproduce", kReproduceCommand, "fig4|fig5|...|fig12|all [OPTIONS]   (the paper's figures: CSV + PNG)", ""},
       {"converge", kConvergeCommand, "[OPTIONS]   (SPH levels N2 = 2^(9/4) N1, H ~ N^(-1/9), error ~ 3.4 (q1 - q2))", ""},
       {"extrapolate", kExtrapolateCommand, "[OPTIONS]   (SPH at N, 2N, 4N and one neighbour count, extrapolated in N)",
-       "Defaults: Wendland kernel, fixed widths, Fibonacci start, N = 500, H = 0.447 (200 neighbours),\n"
+       "Defaults: Wendland C4 kernel, fixed widths, Fibonacci start, N = 500, H = 0.447 (200 neighbours),\n"
        "Euler with --dt auto: the error is then a H^2 + b H^4 + a small part set by the neighbour count,\n"
        "which three runs in 1/N and 1/N^2 reduce to that part (docs/benchmarks.md, time to accuracy)."},
       {"couette", kCouetteCommand, "[OPTIONS]   (start-up of plane Couette flow, a material point at every node)", "docs/couette.md"},

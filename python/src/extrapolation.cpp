@@ -27,9 +27,16 @@ std::vector<Eigen::Matrix3d> unstack_3x3(const py::array_t<double, py::array::c_
 
 py::array_t<double> extrapolate(const std::vector<py::array_t<double, py::array::c_style | py::array::forcecast>>& uu,
                                 const std::vector<double>& N, const std::string& model) {
+  // The checks of extrapolate_runs, under this function's own argument names (uu, N, model).
+  const ExtrapolationModel m = extrapolation_model_names.parse(model);
+  if (uu.size() != N.size())
+    throw_invalid("N", std::to_string(N.size()) + " values", "one per run (" + std::to_string(uu.size()) + " runs)");
+  if (uu.size() != 2 && uu.size() != 3) throw_invalid("uu", std::to_string(uu.size()) + " runs", "2 or 3 runs");
+  if ((uu.size() == 2) != (m == ExtrapolationModel::pair))
+    throw_invalid("model", model, uu.size() == 2 ? "\"pair\" for two runs" : "\"quadratic\" or \"log\" for three runs");
   std::vector<std::vector<Eigen::Matrix3d>> runs;
   for (const auto& a : uu) runs.push_back(unstack_3x3(a, "uu"));
-  return stack_3x3(extrapolate_runs(runs, N, extrapolation_model_names.parse(model)));
+  return stack_3x3(extrapolate_runs(runs, N, m));
 }
 
 }  // namespace

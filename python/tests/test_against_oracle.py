@@ -41,7 +41,7 @@ def test_three_sph_runs_extrapolated_in_n_beat_the_finest_one():
     # widths, Fibonacci start: the error is a H^2 + b H^4 + a small part set by the neighbour count,
     # and kinsph.extrapolate's quadratic model removes the first two (docs/benchmarks.md). Asked: 3x
     # below the finest run's error, the bound of tests/test_cli_extrapolate.cpp (measured 7.9x here in
-    # the Fig. 8 shear, 4.0x in the mixed flow there).
+    # the Fig. 8 shear with the C2 kernel, 10.7x in the mixed flow there with its default C4 kernel).
     ref = oracle(3.0, 0.1)
     Ns = [500, 1000, 2000]
     runs = [kinsph.SPH(U=U, flow=kinsph.Flow.shear(PE), N=n, H=math.sqrt(100.0 / n), width="fixed",
@@ -56,9 +56,12 @@ def test_three_sph_runs_extrapolated_in_n_beat_the_finest_one():
     assert rms(x) < rms(runs[2]) / 3
     # Two runs take the pair model, and bad arguments are refused by name.
     assert rms(kinsph.extrapolate(runs[1:], Ns[1:], model="pair")) < rms(runs[2])
-    for bad, kw in [((runs, Ns[:2]), {}), ((runs, Ns), {"model": "cubic"}), ((runs[:1], Ns[:1]), {})]:
+    for bad, kw, name in [((runs, Ns[:2]), {}, "N"), ((runs, Ns), {"model": "cubic"}, "model"),
+                          ((runs[:1], Ns[:1]), {}, "uu"), ((runs[1:], Ns[1:]), {}, "model"),
+                          ((runs, Ns), {"model": "pair"}, "model")]:
         try:
             kinsph.extrapolate(*bad, **kw)
-        except kinsph.InvalidArgument:
+        except kinsph.InvalidArgument as e:
+            assert e.parameter == name, (kw, e.parameter)
             continue
         raise AssertionError(f"not refused: {kw}")

@@ -9,6 +9,9 @@
 // c_K = max_q q² Ŵ(q): 2.5695 (cusp, at q ≈ 2.65), 2.2121 (spline, q ≈ 2.40),
 // 2.5445 (Wendland, q ≈ 2.60), 3.3570 (Wendland C4, q ≈ 2.97: the smoother kernel passes
 // more of the short waves) — tests/test_stable_step.cpp recomputes them by quadrature.
+// (The chordal Wendland kernels' planar length is sin h, not h: their true rate is c_K/sin²h,
+// above c_K/h² by (h/sin h)² ≈ 1 + h²/3 — 1.16× at h = 0.67, so 0.8 of the estimate is 0.93 of
+// the limit there; the constants are kept in h for all kernels, measured stable at 0.8.)
 // An explicit method with real stability interval [−r, 0] is stable for dt·λ_max ≤ r; the
 // smallest width sets it: dt_max = r h_min² / c_K. The flow and mean-field drift contract the
 // large-scale orientation mode at rate μ_max − μ_min of sym(κ + 3U S); the fastest diffusive mode
