@@ -92,6 +92,6 @@ TEST_CASE("refined adaptive widths of a uniform state stay near H") {
   double mean = 0.0;
   for (double h : s.h()) mean += h;
   mean /= static_cast<double>(s.size());
-  CHECK(mean == doctest::Approx(0.3).epsilon(0.02));
+  CHECK(mean == doctest::Approx(0.3).epsilon(0.02).scale(0));
   for (double h : s.h()) REQUIRE(std::abs(h - 0.3) < 0.3 * 0.5 * 5 * 0.07);
 }

@@ -61,10 +61,13 @@ TEST_CASE("scaled Bessel functions match the standard library's e^-x I_n(x)") {
     CAPTURE(x);
     const ScaledBessel s = scaled_bessel_i012(x);
     const double e = std::exp(-x);
-    // Both sides are a few ulp of their own; 1e-13 relative bounds their sum with room.
-    CHECK(s.i0 == doctest::Approx(std::cyl_bessel_i(0.0, x) * e).epsilon(1e-13));
-    CHECK(s.i1 == doctest::Approx(std::cyl_bessel_i(1.0, x) * e).epsilon(1e-13));
-    CHECK(s.i2 == doctest::Approx(std::cyl_bessel_i(2.0, x) * e).epsilon(1e-13));
+    // Both sides are a few ulp of their own; 1e-13 relative bounds their sum with room. Relative
+    // (scale 0): at x = 1e-3, I₂ ≈ x²/8 ≈ 1e-7, where Approx's default scale of 1 would make the
+    // epsilon absolute; at x = 0, I₁ = I₂ = 0 exactly, compared with scale 1.
+    const double scale = x == 0.0 ? 1.0 : 0.0;
+    CHECK(s.i0 == doctest::Approx(std::cyl_bessel_i(0.0, x) * e).epsilon(1e-13).scale(scale));
+    CHECK(s.i1 == doctest::Approx(std::cyl_bessel_i(1.0, x) * e).epsilon(1e-13).scale(scale));
+    CHECK(s.i2 == doctest::Approx(std::cyl_bessel_i(2.0, x) * e).epsilon(1e-13).scale(scale));
   }
 }
 

@@ -38,7 +38,7 @@ TEST_CASE("--accuracy with --method spectral runs the library's L and tol and re
   const auto j = summary();
   CHECK(j["parameters"]["L"].get<double>() == expected.spectral.L);
   CHECK(j["parameters"]["accuracy"].get<double>() == 1e-6);
-  CHECK(j["accuracy_predicted_rms_error"].get<double>() == doctest::Approx(expected.predicted_rms_error));
+  CHECK(j["accuracy_predicted_rms_error"].get<double>() == doctest::Approx(expected.predicted_rms_error).epsilon(1e-12).scale(0));
 }
 
 TEST_CASE("--accuracy with --method bd chooses N and dt; an explicit --N overrides the preset's") {
@@ -71,7 +71,7 @@ TEST_CASE("--accuracy with --method sph fills N, H, kernel, widths, pilot, integ
   CHECK(j["parameters"]["dt"] == "auto");
   CHECK(j["parameters"]["init"] == "fibonacci");
   CHECK(j["parameters"]["accuracy"].get<double>() == 1e-2);
-  CHECK(j["accuracy_predicted_rms_error"].get<double>() == doctest::Approx(expected.predicted_rms_error));
+  CHECK(j["accuracy_predicted_rms_error"].get<double>() == doctest::Approx(expected.predicted_rms_error).epsilon(1e-12).scale(0));
   // An explicit --N stands, and the width follows it at the preset's neighbour count, 2NH² = 100;
   // an explicit --kernel stands too.
   REQUIRE(run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 1e-2 --N 600 --kernel cusp --quiet "

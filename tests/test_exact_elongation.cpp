@@ -75,9 +75,10 @@ TEST_CASE("Watson <P2>, <P4>, log Z against quadrature, on both sides of the |ka
 
 TEST_CASE("Watson near kappa = 0 keeps every digit: <P2> = 2k/15 + 4k^2/315 + O(k^3), <P4> = 4k^2/315 (1 + O(k))") {
   for (double kappa : {1e-8, -1e-8, 1e-12, -1e-12}) {
-    // Relative remainders: O(κ²) ≤ 1e-16 for P₂, O(κ) ≤ 1e-8 for P₄.
-    CHECK(watson_p2(kappa) == doctest::Approx(2 * kappa / 15 + 4 * kappa * kappa / 315).epsilon(1e-15));
-    CHECK(watson_p4(kappa) == doctest::Approx(4 * kappa * kappa / 315).epsilon(2e-8));
+    // Relative remainders: O(κ²) ≤ 1e-16 for P₂, O(κ) ≤ 1e-8 for P₄ (scale 0: relative, since the
+    // values are 1e-26 … 1e-9 and Approx's default scale of 1 would make the epsilon absolute).
+    CHECK(watson_p2(kappa) == doctest::Approx(2 * kappa / 15 + 4 * kappa * kappa / 315).epsilon(1e-15).scale(0));
+    CHECK(watson_p4(kappa) == doctest::Approx(4 * kappa * kappa / 315).epsilon(2e-8).scale(0));
   }
   CHECK(watson_p2(0.0) == 0.0);
   CHECK(watson_p4(0.0) == 0.0);

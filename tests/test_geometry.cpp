@@ -114,7 +114,7 @@ TEST_CASE("steps: exponential map lands at |s|, projection at atan|s|; they diff
     // relative deviation ≈ (3/5)σ² (≤ 6e-5 at σ = 0.01; rounding 1e-16/σ³ = 1e-10 there).
     for (double sigma : {0.08, 0.04, 0.02, 0.01}) {
       const double diff = (step_exponential(u, sigma * dir) - step_normalised(u, sigma * dir)).norm();
-      CHECK(diff / (sigma * sigma * sigma) == doctest::Approx(1.0 / 3.0).epsilon(0.7 * sigma * sigma + 1e-9));
+      CHECK(diff / (sigma * sigma * sigma) == doctest::Approx(1.0 / 3.0).epsilon(0.7 * sigma * sigma + 1e-9).scale(0));
     }
   }
   const Eigen::Vector3d u(0, 0, 1);

@@ -75,7 +75,7 @@ TEST_CASE("the paper's estimator is exact when the error follows eps = C N^(-2/9
   const double N1 = 129, N2 = refined_count(N1);
   CHECK(N2 == 614);
   const double q1 = q_true + C * std::pow(N1, -2.0 / 9.0), q2 = q_true + C * std::pow(N2, -2.0 / 9.0);
-  CHECK(estimated_error(q1, q2) == doctest::Approx(q1 - q_true).epsilon(1e-3));
+  CHECK(estimated_error(q1, q2) == doctest::Approx(q1 - q_true).epsilon(1e-3).scale(0));
 }
 
 TEST_CASE("refined_width scales h as N^(-1/9)") {

@@ -39,7 +39,7 @@ TEST_CASE("SPH stress in shear (U = 4, Pe = 1) within 2% of the spectral oracle"
     spectral.advance_to(t);
     const Eigen::Matrix3d a = stress_of(sph, model).total(), b = stress_of(spectral, model).total();
     CHECK((a - b).norm() / b.norm() < 0.02);
-    CHECK(a(0, 1) == doctest::Approx(b(0, 1)).epsilon(0.02));
+    CHECK(a(0, 1) == doctest::Approx(b(0, 1)).epsilon(0.02).scale(0));
     // Sign conventions: shear along y with gradient x gives σ_xy > 0 and N1 = σ_yy − σ_xx > 0.
     CHECK(b(0, 1) > 0.0);
     CHECK(b(1, 1) - b(0, 0) > 0.0);
