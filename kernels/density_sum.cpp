@@ -1,6 +1,7 @@
 #include "kinsph/kernels/density_sum.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <numbers>
 
@@ -56,6 +57,15 @@ void DensityEstimator::prepare(const ParticleStore& store) {
   const auto count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static) if (n >= moderate_loop_parallel_from)
   for (std::ptrdiff_t j = 0; j < count; ++j) constants(width[j], &scale_weight_[2 * j]);
+}
+
+void DensityEstimator::prepare(const ParticleStore& store, std::span<const double> source_factor) {
+  const std::size_t n = store.size();
+  if (source_factor.size() != n) throw_invalid("source_factor.size()", source_factor.size(), "store.size()");
+  for (double f : source_factor)
+    if (!(f > 0.0 && std::isfinite(f))) throw_invalid("source_factor", f, "finite and > 0");
+  prepare(store);
+  for (std::size_t j = 0; j < n; ++j) scale_weight_[2 * j + 1] *= source_factor[j];
 }
 
 pair_sums::Sources DensityEstimator::sources_for(const ParticleStore& store) const {

@@ -45,6 +45,9 @@ class DensityEstimator {
   /// (a search's build): the sums compare the version (O(1)) and throw
   /// InvalidArgument("store version") if it is not the one prepared.
   void prepare(const ParticleStore& store);
+  /// The same with every source's mass multiplied by source_factor[j] (store order, size
+  /// store.size(), each finite and > 0): the sums are then Σ_j f_j w_j W_ij.
+  void prepare(const ParticleStore& store, std::span<const double> source_factor);
 
   // Every sum returns the pairs inside the support it added up (self pairs included), a
   // function of the store and the points only, so that benchmarks can count pair evaluations.

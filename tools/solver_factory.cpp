@@ -55,6 +55,8 @@ void refuse_inapplicable(const Options& o, const std::string& method) {
                        ", a fixed-step method (allowed with: --integrator adaptive)"};
     if (o.given("pilot") && o.text("width", "") == "fixed")
       throw UsageError{"option --pilot: does not apply to --width fixed, which has no pilot density (allowed with: --width adaptive)"};
+    if (o.given("source-cap") && o.text("width", "") == "adaptive")
+      throw UsageError{"option --source-cap: does not apply to --width adaptive, whose widths already follow the density (allowed with: --width fixed)"};
   }
 }
 
@@ -143,6 +145,7 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
     s.tol = o.real("tol", s.tol);
     s.mean_field = pick(o, mean_field_names, s.mean_field);
     s.pilot = pick(o, pilot_names, s.pilot);
+    s.source_cap = o.real("source-cap", s.source_cap);
     s.seed = static_cast<std::uint64_t>(o.integer("seed", static_cast<std::int64_t>(s.seed)));
     s.init = init;
     return std::make_unique<SphSolver>(model, s);
@@ -224,6 +227,7 @@ void apply_defaults(Options& o, const std::string& method, const std::string& co
                        {"mean-field", to_string(s.mean_field)}, {"seed", std::to_string(s.seed)}});
     if (o.text("integrator", to_string(s.integrator)) == std::string("adaptive")) d.push_back({"tol", text_of(s.tol)});
     if (o.text("width", to_string(s.width)) == std::string("adaptive")) d.push_back({"pilot", to_string(s.pilot)});
+    else d.push_back({"source-cap", text_of(s.source_cap)});
   } else if (method == "spectral") {
     const SpectralOptions s;
     d.insert(d.end(), {{"L", std::to_string(s.L)}, {"tol", text_of(s.tol)}, {"perturb", text_of(s.perturb)}});

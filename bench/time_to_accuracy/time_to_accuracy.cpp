@@ -18,7 +18,8 @@
 //          [--sph-integrators euler,heun,rk4,adaptive]
 //          [--sph-init fibonacci,isotropic] [--sph-pilot previous,lagged,bingham] [--sph-width adaptive,fixed]
 //          [--sph-kernel cusp,spline,wendland,wendland-c4] [--sph-richardson 2] [--sph-step initial|auto] [--bd-N 1000,10000] [--bd-dt 0.01,0.003]
-//          [--sph-configs wendland:fixed:lagged:100/200,wendland:adaptive:bingham (instead of the product)] [--spectral-L 8,12,16] [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
+//          [--sph-configs wendland:fixed:lagged:100/200,wendland:adaptive:bingham (instead of the product;
+//           a width fixed+capK also merges sources above K neighbours: SphOptions::source_cap)] [--spectral-L 8,12,16] [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
 // H of an SPH run is chosen from its neighbour count: a particle sees ≈ 2 N H² real + ghost sources.
 // Fixed-step SPH runs take dt = fraction × SphSolver::stable_step() of the start; in the CSV an
 // adaptive run's dt column holds −tol.
@@ -245,7 +246,10 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
             o.integrator = parse_integrator_kind(integrator);
             o.init = init;
             o.pilot = parse_pilot_widths(pilot);
-            o.width = parse_width_mode(width);
+            // A width "fixed+capK": fixed widths with SphOptions::source_cap = K (kinsph run --source-cap K).
+            const std::size_t plus = width.find("+cap");
+            o.width = parse_width_mode(width.substr(0, plus));
+            if (plus != std::string::npos) o.source_cap = std::stod(width.substr(plus + 4));
             o.kernel = parse_kernel_kind(kernel);
             r.kernel = kernel;
             r.pilot = pilot;

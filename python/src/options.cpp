@@ -34,7 +34,7 @@ void bind_sph_options(py::module_& m) {
   c.def(py::init([](long long N, double H, const std::string& width, const std::string& kernel,
                     const std::string& search, const std::string& integrator, const py::object& dt, double step_safety,
                     double tol, long long seed, const std::string& init, const std::string& mean_field,
-                    const std::string& pilot) {
+                    const std::string& pilot, double source_cap) {
           // `accuracy` (a target error that chooses N, H and dt) is added here, as one more
           // keyword, when the library offers it.
           SphOptions o;
@@ -57,6 +57,7 @@ void bind_sph_options(py::module_& m) {
           o.init = init;
           o.mean_field = parse_mean_field(mean_field);
           o.pilot = parse_pilot_widths(pilot);
+          o.source_cap = source_cap;
           o.validate();
           return o;
         }),
@@ -64,14 +65,15 @@ void bind_sph_options(py::module_& m) {
         py::arg("kernel") = "cusp", py::arg("search") = "cells", py::arg("integrator") = "euler",
         py::arg("dt") = py::float_(0.03), py::arg("step_safety") = SphOptions{}.step_safety, py::arg("tol") = 1e-6,
         py::arg("seed") = 1, py::arg("init") = "isotropic",
-        py::arg("mean_field") = "kernel", py::arg("pilot") = "previous",
+        py::arg("mean_field") = "kernel", py::arg("pilot") = "previous", py::arg("source_cap") = 0.0,
         "N particles; H the mean (adaptive) or fixed kernel width in (0, pi/4]; width adaptive|fixed;\n"
         "kernel cusp|spline|wendland|wendland-c4; search cells|projection|brute; integrator euler|heun|rk4|adaptive;\n"
         "dt the step (the first trial step of adaptive), or \"auto\": step_safety (in (0, 1]) times the\n"
         "stable-step estimate before every step, following the widths; tol the local error of adaptive; seed of the\n"
         "initial particles; init isotropic|fibonacci|nematic-x|nematic-y|nematic-z; mean_field\n"
         "kernel|particles (where the Maier-Saupe S comes from); pilot previous|fixed|lagged|bingham (the adaptive\n"
-        "widths' pilot density). Raises InvalidArgument naming the first bad one.");
+        "widths' pilot density); source_cap (fixed widths): merge sources where a particle has more neighbours\n"
+        "than this (0: off; `kinsph run --source-cap`). Raises InvalidArgument naming the first bad one.");
   c.def_readonly("N", &SphOptions::N)
       .def_readonly("H", &SphOptions::H)
       .def_readonly("dt", &SphOptions::dt)
@@ -79,7 +81,8 @@ void bind_sph_options(py::module_& m) {
       .def_readonly("step_safety", &SphOptions::step_safety)
       .def_readonly("tol", &SphOptions::tol)
       .def_readonly("seed", &SphOptions::seed)
-      .def_readonly("init", &SphOptions::init);
+      .def_readonly("init", &SphOptions::init)
+      .def_readonly("source_cap", &SphOptions::source_cap);
   def_choice(c, "width", &SphOptions::width, "adaptive | fixed");
   def_choice(c, "kernel", &SphOptions::kernel, "cusp | spline | wendland | wendland-c4");
   def_choice(c, "search", &SphOptions::search, "cells | projection | brute");

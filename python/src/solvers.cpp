@@ -143,7 +143,7 @@ void bind_sph(py::module_& m) {
                   "on the unit sphere (Chaubal et al. 1997), N particles with kernel density estimates. options are\n"
                   "those of SphOptions: N=289, H=0.6, width='adaptive', kernel='cusp', search='cells',\n"
                   "integrator='euler', dt=0.03, tol=1e-6, seed=1, init='isotropic', mean_field='kernel',\n"
-                  "pilot='previous' (the CLI's defaults: the paper's Fig. 5 case). Driver warnings (a step above\n"
+                  "pilot='previous', source_cap=0 (the CLI's defaults: the paper's Fig. 5 case). Driver warnings (a step above\n"
                   "the stable limit) come as RuntimeWarning unless quiet.\n\n"
                   "The particles are x, y, z (positions on the unit sphere), h (kernel widths) and psi (density\n"
                   "estimates): read-only NumPy views without copies, in the solver's current slot order. A view\n"

@@ -184,3 +184,18 @@ def test_dt_auto_follows_the_stable_step_as_the_widths_shrink():
     assert s.steps > 0.5 / first * 1.5
     with pytest.raises(kinsph.InvalidArgument, match="dt"):
         kinsph.SPH(dt="fast", **kw)
+
+
+def test_source_cap_is_the_cli_option_and_refused_with_adaptive_widths():
+    # The same run as `kinsph run --width fixed --source-cap 150`: in elongation the merged sums
+    # give a trajectory within a per cent or two of the plain one (tests/test_source_cap.cpp holds
+    # the accuracy bound); here only that the keyword reaches the solver and is checked.
+    kw = dict(U=7.5, flow=kinsph.Flow.elongation(2.0), N=500, H=0.45, width="fixed", kernel="wendland",
+              init="fibonacci", dt="auto", quiet=True)
+    plain = kinsph.SPH(**kw).run(0.5, every=0.1).uu
+    capped = kinsph.SPH(source_cap=150, **kw)
+    assert capped.options.source_cap == 150
+    merged = capped.run(0.5, every=0.1).uu
+    assert 0 < np.max(np.abs(merged - plain)) < 0.05
+    with pytest.raises(kinsph.InvalidArgument, match="source_cap"):
+        kinsph.SPH(source_cap=150, **dict(kw, width="adaptive"))

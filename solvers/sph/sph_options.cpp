@@ -22,6 +22,10 @@ void SphOptions::validate() const {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw_invalid("dt", dt, "a finite number > 0");
   if (!(step_safety > 0.0 && step_safety <= 1.0)) throw_invalid("step_safety", step_safety, "a number in (0, 1]");
   if (!(tol > 0.0) || !std::isfinite(tol)) throw_invalid("tol", tol, "a finite number > 0");
+  if (!(source_cap >= 0.0) || !std::isfinite(source_cap))
+    throw_invalid("source_cap", source_cap, "0 (off) or a neighbour count > 0");
+  if (source_cap > 0.0 && width != WidthMode::fixed)
+    throw_invalid("source_cap", source_cap, "0 with adaptive widths (merging needs one fixed width)");
   if (is_aligned(parse_initial_state(init)))
     throw_invalid("init", init, "for SPH one of " + initial_state_names.allowed_if([](InitialState s) { return !is_aligned(s); }, ", ") +
                                     " (an aligned state is a delta, with no kernel density)");

@@ -55,6 +55,13 @@ struct SphOptions {
   std::string init = "isotropic";       // a name of initial_state_names (core/initial_states.hpp)
   MeanFieldSource mean_field = MeanFieldSource::kernel_moments;
   PilotWidths pilot = PilotWidths::previous;
+  /// > 0 (fixed widths only): where a particle's neighbour count (from its previous ψ) exceeds this
+  /// cap, the sums take runs of about count/cap consecutive particles of the locality order as one
+  /// source at their normalised mean with their total mass. Why: in a peaked state a fixed width
+  /// holds many times its neighbour count (2046 pairs per particle at 200 neighbours in uniaxial
+  /// elongation, U = 7.5), work that buys no accuracy: a merged source differs from its members by
+  /// a second moment ≈ spacing²·k ≪ H² there. Every particle still moves with its own velocity.
+  double source_cap = 0.0;
 
   /// Throws InvalidArgument naming the first bad field.
   void validate() const;

@@ -13,6 +13,7 @@
 #include "kinsph/core/initial_states.hpp"
 #include "kinsph/core/parallel_threshold.hpp"
 #include "kinsph/kernels/moments.hpp"
+#include "kinsph/search/locality_order.hpp"
 
 namespace kinsph {
 
@@ -75,6 +76,61 @@ SphSolver::SphSolver(DoiModel model, SphOptions options)
   on_warning = [](const std::string& message) { std::cerr << "kinsph: warning: " << message << '\n'; };
 }
 
+void SphSolver::merged_density_and_gradient() {
+  // Sources (particles and ghosts) in the support of u_i: ≈ 2Nψ_i · 2π(1 − cos 2H), ψ_i of the
+  // previous evaluation. A run stops early where the locality order jumps (a member more than
+  // H/2 from the run's first): a merged source stays well inside every kernel that sees it.
+  const std::size_t n = store_.size();
+  const double H = options_.H;
+  const double cap_area = 2 * std::numbers::pi * (1 - std::cos(2 * H));
+  const double max_gap_sq = 0.25 * H * H;
+  merged_.resize(0);
+  std::vector<double> mx, my, mz;
+  merged_mass_.clear();
+  query_points_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) query_points_[i] = {store_.x[i], store_.y[i], store_.z[i]};
+  // Runs of the locality order (u and −u folded together: a member is taken on the first's side).
+  const std::vector<std::uint32_t> order = locality_order(query_points_);
+  for (std::size_t a = 0; a < n;) {
+    const std::size_t j = order[a];
+    const double count = 2.0 * static_cast<double>(n) * store_.psi[j] * cap_area;
+    const std::size_t k = std::max<std::size_t>(1, static_cast<std::size_t>(count / options_.source_cap));
+    double sx = 0, sy = 0, sz = 0;
+    std::size_t m = 0;
+    for (; m < k && a + m < n; ++m) {
+      const std::size_t i = order[a + m];
+      const double side = store_.x[i] * store_.x[j] + store_.y[i] * store_.y[j] + store_.z[i] * store_.z[j] < 0 ? -1.0 : 1.0;
+      const double dx = side * store_.x[i] - store_.x[j], dy = side * store_.y[i] - store_.y[j],
+                   dz = side * store_.z[i] - store_.z[j];
+      if (m > 0 && dx * dx + dy * dy + dz * dz > max_gap_sq) break;
+      sx += side * store_.x[i], sy += side * store_.y[i], sz += side * store_.z[i];
+    }
+    const double inv = 1.0 / std::sqrt(sx * sx + sy * sy + sz * sz);
+    mx.push_back(sx * inv), my.push_back(sy * inv), mz.push_back(sz * inv);
+    merged_mass_.push_back(static_cast<double>(m));
+    a += m;
+  }
+  const std::size_t M = mx.size();
+  merged_.resize(M);
+  for (std::size_t q = 0; q < M; ++q) merged_.x[q] = mx[q], merged_.y[q] = my[q], merged_.z[q] = mz[q];
+  merged_.set_uniform_width(H);
+  // The build reorders the merged store: carry the masses through its ids.
+  for (std::size_t q = 0; q < M; ++q) merged_.id[q] = static_cast<std::uint32_t>(q);
+  merged_search_.build(merged_);
+  std::vector<double> factor(M);
+  // prepare() weighs each source 1/(2M A): a merged source of m particles carries m·M/N of that.
+  for (std::size_t q = 0; q < M; ++q)
+    factor[q] = merged_mass_[merged_.id[q]] * static_cast<double>(M) / static_cast<double>(n);
+  estimator_.prepare(merged_, factor);
+  query_psi_.resize(n);
+  query_gradient_.resize(n);
+  estimator_.density_and_gradient_at(merged_search_, merged_, query_points_, query_psi_, query_gradient_);
+  for (std::size_t i = 0; i < n; ++i) {
+    store_.psi[i] = query_psi_[i];
+    store_.gx[i] = query_gradient_[i].x(), store_.gy[i] = query_gradient_[i].y(), store_.gz[i] = query_gradient_[i].z();
+  }
+}
+
 Eigen::Matrix3d SphSolver::mean_field_moment() const {
   return options_.mean_field == MeanFieldSource::kernel_moments ? second_moment_estimate(store_, options_.kernel)
                                                                 : particle_second_moment(store_);
@@ -108,8 +164,13 @@ void SphSolver::evaluate_rates(double t) {
           apply_adaptive_widths(*width_rule_, store_);
         }
         search.build(store_);
-        estimator_.prepare(store_);
-        estimator_.density_and_gradient(search, store_);
+        // Merging reads each particle's previous ψ; the first evaluation has none and sums in full.
+        if (options_.source_cap > 0.0 && store_.psi[0] > 0.0) {
+          merged_density_and_gradient();
+        } else {
+          estimator_.prepare(store_);
+          estimator_.density_and_gradient(search, store_);
+        }
       },
       search_);
 

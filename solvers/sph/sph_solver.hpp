@@ -95,6 +95,12 @@ class SphSolver final : public Solver {
   // Stage rates and the step's starting state, indexed by particle id (the search reorders slots).
   std::vector<AlignedVector<double>> kx_, ky_, kz_;
   AlignedVector<double> ux0_, uy0_, uz0_, h0_;
+  ParticleStore merged_;                      // merged sources (source_cap)
+  CellListSearch merged_search_;
+  std::vector<double> merged_mass_;
+  std::vector<Eigen::Vector3d> query_points_, query_gradient_;
+  std::vector<double> query_psi_;
+  void merged_density_and_gradient();
 };
 
 }  // namespace kinsph

@@ -1,0 +1,96 @@
+// SphOptions::source_cap: in a peaked state the sums take runs of the locality order as merged
+// sources where a fixed width holds more neighbours than the cap. Checked: with a cap above every
+// count nothing is merged and the run is the plain one; in uniaxial elongation (the peaked case of
+// the time-to-accuracy grid) the merged run's error against the oracle stays within the bound the
+// merge's own smoothing allows; 1 and 2 threads agree bitwise; bad settings are refused by name.
+#include <doctest/doctest.h>
+
+#include <omp.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "kinsph/core/errors.hpp"
+#include "kinsph/core/flow.hpp"
+#include "kinsph/solvers/accuracy/uu_error.hpp"
+#include "kinsph/solvers/spectral/spectral_solver.hpp"
+#include "kinsph/solvers/sph/sph_solver.hpp"
+
+using namespace kinsph;
+
+namespace {
+
+const DoiModel elongation{7.5, Flow::elongation(2.0)};
+
+SphOptions fixed_widths(std::size_t N, double neighbours, double cap) {
+  SphOptions o;
+  o.N = N;
+  o.H = std::sqrt(neighbours / (2.0 * static_cast<double>(N)));
+  o.kernel = KernelKind::wendland;
+  o.width = WidthMode::fixed;
+  o.integrator = IntegratorKind::euler;
+  o.auto_step = true;
+  o.init = "fibonacci";
+  o.source_cap = cap;
+  return o;
+}
+
+std::vector<Eigen::Matrix3d> trajectory(const SphOptions& o, double t_end) {
+  SphSolver s(elongation, o);
+  s.on_warning = {};
+  return sample_second_moments(s, t_end);
+}
+
+}  // namespace
+
+TEST_CASE("source_cap above every neighbour count merges nothing: the plain run") {
+  // N = 500 at 200 neighbours peaks near 2000 neighbours per particle; a cap of 1e5 leaves every
+  // run a single particle, at its own position (normalised once more: an ulp) and in the point
+  // sums' order instead of the particle sums': rounding, ≲ 1e-13 after the run.
+  const auto plain = trajectory(fixed_widths(500, 200, 0.0), 1.0);
+  const auto capped = trajectory(fixed_widths(500, 200, 1e5), 1.0);
+  CHECK(rms_uu_error(capped, plain) < 1e-12);
+}
+
+TEST_CASE("source_cap in uniaxial elongation: the oracle's error as without it, 1 and 2 threads bitwise") {
+  // A merged source of k particles differs from them by their second moment about its centre,
+  // ≈ k·s²/6 for a compact run at spacing s; where it merges, `count` sources share the support's
+  // area π(2H)², so s² = 4πH²/count and k = count/cap give k·s²/6 = (2π/3)H²/cap — against the
+  // kernel's own ⟨chord²⟩ = (5/9) sin²H ≈ 0.56 H², an extra smoothing of 3.8/cap = 2.5 % at cap
+  // 150, where it merges. The run's error here is mostly that smoothing bias (H² ∝ 1/N), so asked:
+  // within 6 % of the plain run's error (measured 1.8 % to t = 6 in docs/benchmarks.md).
+  SpectralOptions so;
+  so.L = 32;
+  so.tol = 1e-10;
+  SpectralSolver oracle_solver(elongation, so);
+  const double t_end = 3.0;
+  const auto oracle = sample_second_moments(oracle_solver, t_end);
+  const double plain = rms_uu_error(trajectory(fixed_widths(1000, 200, 0.0), t_end), oracle);
+  omp_set_num_threads(2);
+  const auto two = trajectory(fixed_widths(1000, 200, 150.0), t_end);
+  omp_set_num_threads(1);
+  const auto one = trajectory(fixed_widths(1000, 200, 150.0), t_end);
+  omp_set_num_threads(2);
+  const double merged = rms_uu_error(two, oracle);
+  MESSAGE("RMS errors, N = 1000, 200 neighbours: plain " << plain << ", source cap 150 " << merged);
+  CHECK(merged < 1.06 * plain);
+  CHECK(rms_uu_error(one, two) == 0.0);
+}
+
+TEST_CASE("source_cap: bad values and adaptive widths are refused by name") {
+  auto parameter_of = [](SphOptions o) {
+    try {
+      o.validate();
+    } catch (const InvalidArgument& e) {
+      return e.parameter();
+    }
+    return std::string("none");
+  };
+  CHECK(parameter_of(fixed_widths(500, 200, -1.0)) == "source_cap");
+  CHECK(parameter_of(fixed_widths(500, 200, NAN)) == "source_cap");
+  SphOptions adaptive = fixed_widths(500, 200, 100.0);
+  adaptive.width = WidthMode::adaptive;
+  CHECK(parameter_of(adaptive) == "source_cap");
+  CHECK(parameter_of(fixed_widths(500, 200, 100.0)) == "none");
+}
