@@ -71,7 +71,7 @@ std::vector<OptionSpec> make_table() {
       {"perturb", kSpectral | kClosure, "", "a number in [-0.1, 0.1]", "degree-2 perturbation of the initial density", real_in(-0.1, 0.1, Ends::closed), all_but_converge},
       {"mean-field", kSph, "", choices(mean_field_names.allowed()), "moments of the Maier-Saupe field: kernel (Eq. 10) or particles", one_of(names_of(mean_field_names))},
       {"pilot", kSph, "", choices(pilot_names.allowed()), "pilot density of adaptive widths (--width adaptive only)", one_of(names_of(pilot_names))},
-      {"source-cap", kSph, "", "a number in [0, 1e6] (0: off)", "with --width fixed: merge sources where a particle has more neighbours than this (peaked states)", real_in(0, 1e6, Ends::closed)},
+      {"source-cap", kSph, "", "0 (off) or a number in [1, 1e6]", "with --width fixed (not cusp): merge sources where a particle has 2x this many neighbours or more (peaked states)", real_in(0, 1e6, Ends::closed)},
       {"closure", kClosure, "", choices(join(closure_names(), "|")), "closure of <uuuu> in the second-moment equation", one_of(closure_names()), kMethodCommands & ~kClosureErrorCommand},
       {"accuracy", kSph | kSpectral | kBd, "", "a number in (0, 0.5] (bd: >= 1e-4; sph: >= 3e-3; isotropic start, fibonacci for sph)",
        "target RMS |d<uu>|_F over the run: picks N and dt (bd), L and tol (spectral) or N, H, kernel, widths and step (sph); explicit options override it", real_in(0, 0.5, Ends::open_low), kMethodCommands},

@@ -72,8 +72,9 @@ void bind_sph_options(py::module_& m) {
         "stable-step estimate before every step, following the widths; tol the local error of adaptive; seed of the\n"
         "initial particles; init isotropic|fibonacci|nematic-x|nematic-y|nematic-z; mean_field\n"
         "kernel|particles (where the Maier-Saupe S comes from); pilot previous|fixed|lagged|bingham (the adaptive\n"
-        "widths' pilot density); source_cap (fixed widths): merge sources where a particle has more neighbours\n"
-        "than this (0: off; `kinsph run --source-cap`). Raises InvalidArgument naming the first bad one.");
+        "widths' pilot density); source_cap (fixed widths, not cusp, a fixed-step integrator): merge sources\n"
+        "where a particle has twice this many neighbours or more (0: off; `kinsph run --source-cap`). Raises\n"
+        "InvalidArgument naming the first bad one.");
   c.def_readonly("N", &SphOptions::N)
       .def_readonly("H", &SphOptions::H)
       .def_readonly("dt", &SphOptions::dt)

@@ -44,6 +44,8 @@ std::string sph_signature(const SphSolver& solver) {
       s += hex(k(i / 3, i % 3));
     }
   }
+  // Last and only when set, so that checkpoints written without it keep their signature.
+  if (o.source_cap > 0.0) s += ";source-cap=" + hex(o.source_cap);
   return s;
 }
 

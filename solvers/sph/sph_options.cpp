@@ -22,10 +22,20 @@ void SphOptions::validate() const {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw_invalid("dt", dt, "a finite number > 0");
   if (!(step_safety > 0.0 && step_safety <= 1.0)) throw_invalid("step_safety", step_safety, "a number in (0, 1]");
   if (!(tol > 0.0) || !std::isfinite(tol)) throw_invalid("tol", tol, "a finite number > 0");
-  if (!(source_cap >= 0.0) || !std::isfinite(source_cap))
-    throw_invalid("source_cap", source_cap, "0 (off) or a neighbour count > 0");
-  if (source_cap > 0.0 && width != WidthMode::fixed)
-    throw_invalid("source_cap", source_cap, "0 with adaptive widths (merging needs one fixed width)");
+  if (!(source_cap == 0.0 || (source_cap >= 1.0 && std::isfinite(source_cap))))
+    throw_invalid("source_cap", source_cap, "0 (off) or a neighbour count >= 1");
+  if (source_cap > 0.0) {
+    if (width != WidthMode::fixed)
+      throw_invalid("source_cap", source_cap, "0 with adaptive widths (merging needs one fixed width)");
+    // The cusp's slope does not vanish at its centre: a particle would be pushed off the merged
+    // source it belongs to, by a force whose direction is set by its run, not by ψ.
+    if (kernel == KernelKind::cusp)
+      throw_invalid("source_cap", source_cap, "0 with the cusp kernel (merging needs a kernel smooth at its centre: spline, wendland, wendland-c4)");
+    // The runs are rebuilt at every evaluation, so the right-hand side jumps by the merge's own
+    // error between stages: an error-controlled step would chase those jumps.
+    if (integrator == IntegratorKind::adaptive)
+      throw_invalid("source_cap", source_cap, "0 with --integrator adaptive (a fixed-step integrator)");
+  }
   if (is_aligned(parse_initial_state(init)))
     throw_invalid("init", init, "for SPH one of " + initial_state_names.allowed_if([](InitialState s) { return !is_aligned(s); }, ", ") +
                                     " (an aligned state is a delta, with no kernel density)");

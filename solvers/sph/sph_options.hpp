@@ -55,12 +55,16 @@ struct SphOptions {
   std::string init = "isotropic";       // a name of initial_state_names (core/initial_states.hpp)
   MeanFieldSource mean_field = MeanFieldSource::kernel_moments;
   PilotWidths pilot = PilotWidths::previous;
-  /// > 0 (fixed widths only): where a particle's neighbour count (from its previous ψ) exceeds this
-  /// cap, the sums take runs of about count/cap consecutive particles of the locality order as one
-  /// source at their normalised mean with their total mass. Why: in a peaked state a fixed width
-  /// holds many times its neighbour count (2046 pairs per particle at 200 neighbours in uniaxial
-  /// elongation, U = 7.5), work that buys no accuracy: a merged source differs from its members by
-  /// a second moment ≈ spacing²·k ≪ H² there. Every particle still moves with its own velocity.
+  /// 0 (off) or ≥ 1, with fixed widths, a kernel smooth at its centre (not cusp) and a fixed-step
+  /// integrator: where a particle's neighbour count (from its previous ψ) is at least twice this
+  /// cap, the sums take runs of ⌊count/cap⌋ consecutive particles of the locality order as one
+  /// source at their normalised mean with their total mass (a cell list serves the merged sources
+  /// whatever `search`). Why: in a peaked state a fixed width holds many times its neighbour count
+  /// (2046 pairs per particle at 200 neighbours in uniaxial elongation, U = 7.5), work that buys
+  /// little accuracy: a merged source differs from its members by a second moment ≈ k·spacing²/6,
+  /// a few per cent of the kernel's there. Every particle still moves with its own velocity. The
+  /// runs are rebuilt at every evaluation, so Heun and RK4 keep their orders only down to the
+  /// merge's own error. The store's ψ (Python's `.psi`) is then the merged sums' estimate.
   double source_cap = 0.0;
 
   /// Throws InvalidArgument naming the first bad field.

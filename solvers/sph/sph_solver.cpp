@@ -76,7 +76,7 @@ SphSolver::SphSolver(DoiModel model, SphOptions options)
   on_warning = [](const std::string& message) { std::cerr << "kinsph: warning: " << message << '\n'; };
 }
 
-void SphSolver::merged_density_and_gradient() {
+bool SphSolver::merged_density_and_gradient() {
   // Sources (particles and ghosts) in the support of u_i: ≈ 2Nψ_i · 2π(1 − cos 2H), ψ_i of the
   // previous evaluation. A run stops early where the locality order jumps (a member more than
   // H/2 from the run's first): a merged source stays well inside every kernel that sees it.
@@ -93,8 +93,11 @@ void SphSolver::merged_density_and_gradient() {
   const std::vector<std::uint32_t> order = locality_order(query_points_);
   for (std::size_t a = 0; a < n;) {
     const std::size_t j = order[a];
-    const double count = 2.0 * static_cast<double>(n) * store_.psi[j] * cap_area;
-    const std::size_t k = std::max<std::size_t>(1, static_cast<std::size_t>(count / options_.source_cap));
+    // In double before the cast: ψ may be anything after a failed step, and NaN compares false.
+    double ratio = 2.0 * static_cast<double>(n) * store_.psi[j] * cap_area / options_.source_cap;
+    if (!(ratio >= 1.0)) ratio = 1.0;
+    if (ratio > static_cast<double>(n)) ratio = static_cast<double>(n);
+    const auto k = static_cast<std::size_t>(ratio);
     double sx = 0, sy = 0, sz = 0;
     std::size_t m = 0;
     for (; m < k && a + m < n; ++m) {
@@ -105,12 +108,20 @@ void SphSolver::merged_density_and_gradient() {
       if (m > 0 && dx * dx + dy * dy + dz * dz > max_gap_sq) break;
       sx += side * store_.x[i], sy += side * store_.y[i], sz += side * store_.z[i];
     }
-    const double inv = 1.0 / std::sqrt(sx * sx + sy * sy + sz * sz);
-    mx.push_back(sx * inv), my.push_back(sy * inv), mz.push_back(sz * inv);
+    if (m == 1) {
+      // A run of one is the particle itself, exactly: no renormalisation, so its self pair is at
+      // distance 0 as in the plain sums.
+      mx.push_back(store_.x[j]), my.push_back(store_.y[j]), mz.push_back(store_.z[j]);
+    } else {
+      const double inv = 1.0 / std::sqrt(sx * sx + sy * sy + sz * sz);
+      mx.push_back(sx * inv), my.push_back(sy * inv), mz.push_back(sz * inv);
+    }
     merged_mass_.push_back(static_cast<double>(m));
     a += m;
   }
   const std::size_t M = mx.size();
+  source_count_ = M;
+  if (M == n) return false;  // nothing merged: the plain sums, exactly
   merged_.resize(M);
   for (std::size_t q = 0; q < M; ++q) merged_.x[q] = mx[q], merged_.y[q] = my[q], merged_.z[q] = mz[q];
   merged_.set_uniform_width(H);
@@ -129,6 +140,7 @@ void SphSolver::merged_density_and_gradient() {
     store_.psi[i] = query_psi_[i];
     store_.gx[i] = query_gradient_[i].x(), store_.gy[i] = query_gradient_[i].y(), store_.gz[i] = query_gradient_[i].z();
   }
+  return true;
 }
 
 Eigen::Matrix3d SphSolver::mean_field_moment() const {
@@ -164,10 +176,10 @@ void SphSolver::evaluate_rates(double t) {
           apply_adaptive_widths(*width_rule_, store_);
         }
         search.build(store_);
-        // Merging reads each particle's previous ψ; the first evaluation has none and sums in full.
-        if (options_.source_cap > 0.0 && store_.psi[0] > 0.0) {
-          merged_density_and_gradient();
-        } else {
+        // Merging reads each particle's previous ψ; the first evaluation has none and sums in full,
+        // as does one where no run would merge.
+        source_count_ = store_.size();
+        if (!(options_.source_cap > 0.0 && store_.psi[0] > 0.0 && merged_density_and_gradient())) {
           estimator_.prepare(store_);
           estimator_.density_and_gradient(search, store_);
         }

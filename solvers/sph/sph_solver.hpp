@@ -46,6 +46,8 @@ class SphSolver final : public Solver {
   void step(double dt);
 
   const ParticleStore& particles() const noexcept { return store_; }
+  /// Sources of the last evaluation's sums: N, or fewer where SphOptions::source_cap merged them.
+  std::size_t source_count() const noexcept { return source_count_; }
   const SphOptions& options() const noexcept { return options_; }
   const DoiModel& model() const noexcept { return model_; }
   /// Largest stable fixed step for the current widths (see solvers/sph/stable_step.hpp).
@@ -100,7 +102,8 @@ class SphSolver final : public Solver {
   std::vector<double> merged_mass_;
   std::vector<Eigen::Vector3d> query_points_, query_gradient_;
   std::vector<double> query_psi_;
-  void merged_density_and_gradient();
+  bool merged_density_and_gradient();  // false (nothing written) where no run merges
+  std::size_t source_count_ = 0;
 };
 
 }  // namespace kinsph
