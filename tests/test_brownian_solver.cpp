@@ -14,6 +14,7 @@
 #include "kinsph/solvers/bd/rod_density.hpp"
 #include "kinsph/core/errors.hpp"
 #include "kinsph/core/initial_states.hpp"
+#include "tests/invalid_argument_support.hpp"
 
 using namespace kinsph;
 
@@ -46,14 +47,7 @@ Rods rods_of(const BrownianSolver& s) {
 }  // namespace
 
 TEST_CASE("bad arguments raise InvalidArgument naming the parameter") {
-  auto parameter_of = [](auto make) -> std::string {
-    try {
-      make();
-    } catch (const InvalidArgument& e) {
-      return e.parameter();
-    }
-    return "none";
-  };
+  using kinsph_test::parameter_of;
   CHECK(parameter_of([] { BrownianSolver(DoiModel{}, options(0, 1e-3)); }) == "N");
   for (double dt : {0.0, -1e-3, std::nan(""), std::numeric_limits<double>::infinity()})
     CHECK(parameter_of([dt] { BrownianSolver(DoiModel{}, options(10, dt)); }) == "dt");

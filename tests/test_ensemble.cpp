@@ -10,6 +10,7 @@
 #include "kinsph/solvers/ensemble/ensemble.hpp"
 #include "kinsph/solvers/ensemble/solver_factories.hpp"
 #include "kinsph/core/errors.hpp"
+#include "tests/invalid_argument_support.hpp"
 
 using namespace kinsph;
 
@@ -171,14 +172,7 @@ TEST_CASE("a failing point is reported after the others arrived; the ensemble's 
 
 TEST_CASE("bad inputs throw InvalidArgument naming the parameter") {
   const auto make = sph_points(small_sph(50, 0.5, 0.02), PointSeeds::shared);
-  auto param = [](auto&& f) {
-    try {
-      f();
-    } catch (const InvalidArgument& e) {
-      return e.parameter();
-    }
-    return std::string("none");
-  };
+  const auto param = [](auto&& f) { return kinsph_test::parameter_of(f); };
   CHECK(param([&] { Ensemble(4, PointRange{3, 2}, 4.0, make); }) == "range");
   CHECK(param([&] { Ensemble(4, PointRange{0, 4}, -1.0, make); }) == "U");
   CHECK(param([&] { Ensemble(4, PointRange{0, 4}, 4.0, SolverFactory{}); }) == "make");

@@ -16,6 +16,7 @@
 #include "kinsph/core/errors.hpp"
 #include "kinsph/core/exact_elongation.hpp"
 #include "kinsph/core/watson.hpp"
+#include "tests/invalid_argument_support.hpp"
 
 using namespace kinsph;
 
@@ -147,14 +148,7 @@ TEST_CASE("a fold closer than the bracketing grid is still resolved (double-root
 }
 
 TEST_CASE("invalid inputs throw InvalidArgument naming the parameter") {
-  const auto parameter_of = [](auto&& call) {
-    try {
-      call();
-    } catch (const InvalidArgument& e) {
-      return e.parameter();
-    }
-    return std::string("no throw");
-  };
+  using kinsph_test::parameter_of;
   CHECK(parameter_of([] { elongation_steady_states(std::nan(""), 0.0); }) == "U");
   CHECK(parameter_of([] { elongation_steady_state(1.0, INFINITY); }) == "Pe");
   CHECK(parameter_of([] { watson_p2(std::nan("")); }) == "kappa");

@@ -10,6 +10,7 @@
 #include "kinsph/core/exact_elongation.hpp"
 #include "kinsph/core/initial_states.hpp"
 #include "kinsph/core/watson.hpp"
+#include "tests/invalid_argument_support.hpp"
 
 using namespace kinsph;
 
@@ -183,14 +184,7 @@ TEST_CASE("same seed gives bit-identical states, another seed another state; wid
 
 TEST_CASE("invalid inputs throw InvalidArgument naming the parameter") {
   ParticleStore s;
-  const auto parameter_of = [](auto&& call) {
-    try {
-      call();
-    } catch (const InvalidArgument& e) {
-      return e.parameter();
-    }
-    return std::string("no throw");
-  };
+  using kinsph_test::parameter_of;
   CHECK(parameter_of([&] { fill_watson(s, 10, std::nan(""), {0, 0, 1}, 1); }) == "kappa");
   CHECK(parameter_of([&] { fill_watson(s, 10, 1.0, {0, 0, 0}, 1); }) == "axis");
   CHECK(parameter_of([&] { fill_rest_nematic(s, 10, INFINITY, {0, 0, 1}, 1); }) == "U");

@@ -15,6 +15,7 @@
 #include "kinsph/solvers/accuracy/uu_error.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
 #include "tests/fixed_wendland_support.hpp"
+#include "tests/invalid_argument_support.hpp"
 
 using namespace kinsph;
 
@@ -42,11 +43,7 @@ TEST_CASE("richardson: bad arguments name the parameter") {
   CHECK_THROWS_AS(richardson_extrapolate(one, 2, one, 2), InvalidArgument);
   CHECK_THROWS_AS(richardson_extrapolate(one, 0, one, 2), InvalidArgument);
   CHECK_THROWS_AS(richardson_extrapolate(one, 1, one, 2, 0.0), InvalidArgument);
-  try {
-    richardson_extrapolate(one, 3, one, 2);
-  } catch (const InvalidArgument& e) {
-    CHECK(e.parameter() == "n");
-  }
+  CHECK(kinsph_test::parameter_of([&] { richardson_extrapolate(one, 3, one, 2); }) == "n");
 }
 
 TEST_CASE("extrapolate_runs: each model is its function, and the run count is the model's") {
@@ -69,19 +66,11 @@ TEST_CASE("extrapolate_runs: each model is its function, and the run count is th
   CHECK((extrapolate_runs(log_model, n, ExtrapolationModel::log)[0] - X).norm() < 1e-13);
   const std::vector<std::vector<Eigen::Matrix3d>> two(pair.begin(), pair.begin() + 2);
   CHECK((extrapolate_runs(two, std::span(n).first(2), ExtrapolationModel::pair)[0] - X).norm() < 1e-13);
-  auto parameter_of = [](auto&& call) {
-    try {
-      call();
-    } catch (const InvalidArgument& e) {
-      return e.parameter();
-    }
-    return std::string("none");
-  };
-  CHECK(parameter_of([&] { extrapolate_runs(two, n, ExtrapolationModel::pair); }) == "n");
-  CHECK(parameter_of([&] { extrapolate_runs(quadratic, n, ExtrapolationModel::pair); }) == "runs");
-  CHECK(parameter_of([&] { extrapolate_runs(two, std::span(n).first(2), ExtrapolationModel::log); }) == "runs");
+  CHECK(kinsph_test::parameter_of([&] { extrapolate_runs(two, n, ExtrapolationModel::pair); }) == "n");
+  CHECK(kinsph_test::parameter_of([&] { extrapolate_runs(quadratic, n, ExtrapolationModel::pair); }) == "runs");
+  CHECK(kinsph_test::parameter_of([&] { extrapolate_runs(two, std::span(n).first(2), ExtrapolationModel::log); }) == "runs");
   CHECK(extrapolation_model_names.parse("log") == ExtrapolationModel::log);
-  CHECK(parameter_of([] { extrapolation_model_names.parse("cubic"); }) == "model");
+  CHECK(kinsph_test::parameter_of([] { extrapolation_model_names.parse("cubic"); }) == "model");
 }
 
 TEST_CASE("richardson: SPH with fixed Wendland widths at 100 neighbours: error ∝ 1/N, removed by the (N, 2N) pair") {
@@ -165,20 +154,12 @@ TEST_CASE("richardson_extrapolate_log: exact on X + (A + B ln n)/n, and leaves r
 
 TEST_CASE("richardson_extrapolate_log: bad arguments name the parameter") {
   const std::vector<Eigen::Matrix3d> one(1, Eigen::Matrix3d::Identity()), two(2, Eigen::Matrix3d::Identity());
-  auto parameter = [](auto&& call) {
-    try {
-      call();
-    } catch (const InvalidArgument& e) {
-      return e.parameter();
-    }
-    return std::string("none");
-  };
-  CHECK(parameter([&] { richardson_extrapolate_log(one, 1, one, 2, two, 4); }) == "samples");
-  CHECK(parameter([&] { richardson_extrapolate_log({}, 1, {}, 2, {}, 4); }) == "samples");
-  CHECK(parameter([&] { richardson_extrapolate_log(one, 1, one, 1, one, 4); }) == "n");
-  CHECK(parameter([&] { richardson_extrapolate_log(one, 1, one, 4, one, 2); }) == "n");
-  CHECK(parameter([&] { richardson_extrapolate_log(one, 0, one, 2, one, 4); }) == "n");
-  CHECK(parameter([&] { richardson_extrapolate_log(one, 1, one, 2, one, INFINITY); }) == "n");
+  CHECK(kinsph_test::parameter_of([&] { richardson_extrapolate_log(one, 1, one, 2, two, 4); }) == "samples");
+  CHECK(kinsph_test::parameter_of([&] { richardson_extrapolate_log({}, 1, {}, 2, {}, 4); }) == "samples");
+  CHECK(kinsph_test::parameter_of([&] { richardson_extrapolate_log(one, 1, one, 1, one, 4); }) == "n");
+  CHECK(kinsph_test::parameter_of([&] { richardson_extrapolate_log(one, 1, one, 4, one, 2); }) == "n");
+  CHECK(kinsph_test::parameter_of([&] { richardson_extrapolate_log(one, 0, one, 2, one, 4); }) == "n");
+  CHECK(kinsph_test::parameter_of([&] { richardson_extrapolate_log(one, 1, one, 2, one, INFINITY); }) == "n");
 }
 
 TEST_CASE("richardson_extrapolate_quadratic: exact on X + A/n + B/n², leaves C/(8n³) of C/n³ at doubling") {

@@ -18,6 +18,7 @@
 #include "kinsph/solvers/io/sph_checkpoint.hpp"
 #include "kinsph/solvers/spectral/spectral_solver.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
+#include "tests/invalid_argument_support.hpp"
 
 using namespace kinsph;
 
@@ -102,14 +103,7 @@ TEST_CASE("source_cap is part of a checkpoint's signature, and absent when off")
 }
 
 TEST_CASE("source_cap: bad values and adaptive widths are refused by name") {
-  auto parameter_of = [](SphOptions o) {
-    try {
-      o.validate();
-    } catch (const InvalidArgument& e) {
-      return e.parameter();
-    }
-    return std::string("none");
-  };
+  auto parameter_of = [](const SphOptions& o) { return kinsph_test::parameter_of([&] { o.validate(); }); };
   CHECK(parameter_of(fixed_widths(500, 200, -1.0)) == "source_cap");
   CHECK(parameter_of(fixed_widths(500, 200, NAN)) == "source_cap");
   CHECK(parameter_of(fixed_widths(500, 200, 0.5)) == "source_cap");  // below one neighbour

@@ -17,6 +17,7 @@
 #include "kinsph/solvers/spectral/real_harmonics.hpp"
 #include "kinsph/solvers/spectral/spectral_solver.hpp"
 #include "kinsph/solvers/spectral/watson_equilibrium.hpp"
+#include "tests/invalid_argument_support.hpp"
 
 using namespace kinsph;
 using spectral::basis_index;
@@ -53,14 +54,7 @@ double integral_of_density(const SpectralSolver& s, int L) {
 }  // namespace
 
 TEST_CASE("invalid options and arguments throw InvalidArgument naming the parameter") {
-  auto param = [](auto&& f) {
-    try {
-      f();
-    } catch (const InvalidArgument& e) {
-      return e.parameter();
-    }
-    return std::string("none");
-  };
+  const auto param = [](auto&& f) { return kinsph_test::parameter_of(f); };
   CHECK(param([] { make(0, Flow::rest(), 3); }) == "L");
   CHECK(param([] { make(0, Flow::rest(), 0); }) == "L");
   CHECK(param([] { make(0, Flow::rest(), 66); }) == "L");
