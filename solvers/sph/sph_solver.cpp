@@ -84,8 +84,7 @@ bool SphSolver::merged_density_and_gradient() {
   const double H = options_.H;
   const double cap_area = 2 * std::numbers::pi * (1 - std::cos(2 * H));
   const double max_gap_sq = 0.25 * H * H;
-  merged_.resize(0);
-  std::vector<double> mx, my, mz;
+  merged_.resize(n);  // at most one source per particle; cut to the count below
   merged_mass_.clear();
   query_points_.resize(n);
   for (std::size_t i = 0; i < n; ++i) query_points_[i] = {store_.x[i], store_.y[i], store_.z[i]};
@@ -108,22 +107,20 @@ bool SphSolver::merged_density_and_gradient() {
       if (m > 0 && dx * dx + dy * dy + dz * dz > max_gap_sq) break;
       sx += side * store_.x[i], sy += side * store_.y[i], sz += side * store_.z[i];
     }
-    if (m == 1) {
-      // A run of one is the particle itself, exactly: no renormalisation, so its self pair is at
-      // distance 0 as in the plain sums.
-      mx.push_back(store_.x[j]), my.push_back(store_.y[j]), mz.push_back(store_.z[j]);
-    } else {
-      const double inv = 1.0 / std::sqrt(sx * sx + sy * sy + sz * sz);
-      mx.push_back(sx * inv), my.push_back(sy * inv), mz.push_back(sz * inv);
-    }
+    // A run of one is the particle itself, exactly: no renormalisation, so its self pair is at
+    // distance 0 as in the plain sums.
+    const double inv = m == 1 ? 1.0 : 1.0 / std::sqrt(sx * sx + sy * sy + sz * sz);
+    const std::size_t q = merged_mass_.size();
+    merged_.x[q] = m == 1 ? store_.x[j] : sx * inv;
+    merged_.y[q] = m == 1 ? store_.y[j] : sy * inv;
+    merged_.z[q] = m == 1 ? store_.z[j] : sz * inv;
     merged_mass_.push_back(static_cast<double>(m));
     a += m;
   }
-  const std::size_t M = mx.size();
+  const std::size_t M = merged_mass_.size();
   source_count_ = M;
   if (M == n) return false;  // nothing merged: the plain sums, exactly
   merged_.resize(M);
-  for (std::size_t q = 0; q < M; ++q) merged_.x[q] = mx[q], merged_.y[q] = my[q], merged_.z[q] = mz[q];
   merged_.set_uniform_width(H);
   // The build reorders the merged store: carry the masses through its ids.
   for (std::size_t q = 0; q < M; ++q) merged_.id[q] = static_cast<std::uint32_t>(q);
@@ -133,13 +130,12 @@ bool SphSolver::merged_density_and_gradient() {
   for (std::size_t q = 0; q < M; ++q)
     factor[q] = merged_mass_[merged_.id[q]] * static_cast<double>(M) / static_cast<double>(n);
   estimator_.prepare(merged_, factor);
-  query_psi_.resize(n);
   query_gradient_.resize(n);
-  estimator_.density_and_gradient_at(merged_search_, merged_, query_points_, query_psi_, query_gradient_);
-  for (std::size_t i = 0; i < n; ++i) {
-    store_.psi[i] = query_psi_[i];
+  // ψ straight into the store (the sources are the merged store, not this one).
+  estimator_.density_and_gradient_at(merged_search_, merged_, query_points_, std::span(store_.psi.data(), n),
+                                     query_gradient_);
+  for (std::size_t i = 0; i < n; ++i)
     store_.gx[i] = query_gradient_[i].x(), store_.gy[i] = query_gradient_[i].y(), store_.gz[i] = query_gradient_[i].z();
-  }
   return true;
 }
 

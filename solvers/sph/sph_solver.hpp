@@ -101,7 +101,6 @@ class SphSolver final : public Solver {
   CellListSearch merged_search_;
   std::vector<double> merged_mass_;
   std::vector<Eigen::Vector3d> query_points_, query_gradient_;
-  std::vector<double> query_psi_;
   bool merged_density_and_gradient();  // false (nothing written) where no run merges
   std::size_t source_count_ = 0;
 };
