@@ -73,6 +73,15 @@ class DensityEstimator {
   std::uint64_t density_and_gradient_at(const Search& search, const ParticleStore& store,
                                         std::span<const Eigen::Vector3d> points, std::span<double> out,
                                         std::span<Eigen::Vector3d> gradient) const;
+  /// The same with the points' grouping order given: any permutation of 0…points.size()−1 gives
+  /// the same sums (each query keeps only its own pairs), locality_order(points) the fast ones and
+  /// the bits of the call above; a caller that already has that order saves its sort.
+  /// InvalidArgument("order") if it is no such permutation.
+  template <class Search>
+  std::uint64_t density_and_gradient_at(const Search& search, const ParticleStore& store,
+                                        std::span<const Eigen::Vector3d> points,
+                                        std::span<const std::uint32_t> order, std::span<double> out,
+                                        std::span<Eigen::Vector3d> gradient) const;
 
   /// Run the baseline sums (x86-64: SSE2; aarch64: NEON) instead of the best the CPU offers
   /// (for comparisons). (Off: the set best_range_functions() chooses, under the cap of KINSPH_ISA.)
@@ -91,7 +100,8 @@ class DensityEstimator {
   std::uint64_t run_at_particles(const Search& search, ParticleStore& store) const;
   template <bool Gradient, class Search>
   std::uint64_t run_at_points(const Search& search, const ParticleStore& store, std::span<const Eigen::Vector3d> points,
-                     std::span<double> out, std::span<Eigen::Vector3d> gradient) const;
+                     std::span<const std::uint32_t> given_order, std::span<double> out,
+                     std::span<Eigen::Vector3d> gradient) const;
 
   KernelKind kind_;
   const pair_sums::RangeFunctions* functions_;
@@ -245,7 +255,8 @@ std::uint64_t DensityEstimator::run_at_particles(const Search& search, ParticleS
 
 template <bool Gradient, class Search>
 std::uint64_t DensityEstimator::run_at_points(const Search& search, const ParticleStore& store,
-                                              std::span<const Eigen::Vector3d> points, std::span<double> out,
+                                              std::span<const Eigen::Vector3d> points,
+                                              std::span<const std::uint32_t> given_order, std::span<double> out,
                                               std::span<Eigen::Vector3d> gradient) const {
   static_assert(require_neighbour_search<Search>());
   if (out.size() != points.size()) throw_invalid("out.size()", out.size(), "equal to points.size()");
@@ -253,6 +264,15 @@ std::uint64_t DensityEstimator::run_at_points(const Search& search, const Partic
     throw_invalid("gradient.size()", gradient.size(), "equal to points.size()");
   for (const auto& p : points)
     if (!(std::abs(p.squaredNorm() - 1.0) < 1e-12)) throw_invalid("points", p.norm(), "unit vectors (|p| = 1)");
+  if (!given_order.empty()) {
+    if (given_order.size() != points.size())
+      throw_invalid("order.size()", given_order.size(), "equal to points.size()");
+    std::vector<bool> seen(points.size());
+    for (const std::uint32_t i : given_order) {
+      if (i >= points.size() || seen[i]) throw_invalid("order", i, "a permutation of 0 ... points.size() - 1");
+      seen[i] = true;
+    }
+  }
   const pair_sums::Sources src = sources_for(store);
   const pair_sums::ShapeFunctions& f = shape_functions();
   const pair_sums::RangeFunction sum_range = Gradient ? f.density_gradient : f.density;
@@ -279,7 +299,9 @@ std::uint64_t DensityEstimator::run_at_points(const Search& search, const Partic
       pairs += write(i, density_detail::query_sum(search, sum_range, src, points[i].x(), points[i].y(), points[i].z()));
     return pairs;
   }
-  const std::vector<std::uint32_t> order = locality_order(points);
+  std::vector<std::uint32_t> own_order;
+  if (given_order.empty()) own_order = locality_order(points);
+  const std::span<const std::uint32_t> order = given_order.empty() ? std::span<const std::uint32_t>(own_order) : given_order;
   return density_detail::sum_in_groups(
       search, sum_range, sum_group, src, n,
       [&](std::ptrdiff_t k, double& ux, double& uy, double& uz) {
@@ -292,7 +314,7 @@ std::uint64_t DensityEstimator::run_at_points(const Search& search, const Partic
 template <class Search>
 std::uint64_t DensityEstimator::density_at(const Search& search, const ParticleStore& store,
                                            std::span<const Eigen::Vector3d> points, std::span<double> out) const {
-  return run_at_points<false>(search, store, points, out, {});
+  return run_at_points<false>(search, store, points, {}, out, {});
 }
 
 template <class Search>
@@ -300,7 +322,18 @@ std::uint64_t DensityEstimator::density_and_gradient_at(const Search& search, co
                                                         std::span<const Eigen::Vector3d> points,
                                                         std::span<double> out,
                                                         std::span<Eigen::Vector3d> gradient) const {
-  return run_at_points<true>(search, store, points, out, gradient);
+  return run_at_points<true>(search, store, points, {}, out, gradient);
+}
+
+template <class Search>
+std::uint64_t DensityEstimator::density_and_gradient_at(const Search& search, const ParticleStore& store,
+                                                        std::span<const Eigen::Vector3d> points,
+                                                        std::span<const std::uint32_t> order,
+                                                        std::span<double> out,
+                                                        std::span<Eigen::Vector3d> gradient) const {
+  // An empty order with points would read as "find it": refuse it as the wrong size instead.
+  if (order.empty() && !points.empty()) throw_invalid("order.size()", 0, "equal to points.size()");
+  return run_at_points<true>(search, store, points, order, out, gradient);
 }
 
 }  // namespace kinsph

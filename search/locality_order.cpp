@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "kinsph/core/errors.hpp"
+#include "kinsph/core/parallel_threshold.hpp"
 
 namespace kinsph {
 
@@ -44,13 +45,28 @@ std::uint32_t locality_key(const Eigen::Vector3d& u) noexcept {
 std::vector<std::uint32_t> locality_order(std::span<const Eigen::Vector3d> points) {
   if (points.size() > std::numeric_limits<std::uint32_t>::max())
     throw_invalid("points", points.size(), "at most 2^32 - 1 points");
-  // Key and index in one word, so one sort of integers gives the order with its ties broken.
-  std::vector<std::uint64_t> keyed(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-    keyed[i] = (static_cast<std::uint64_t>(locality_key(points[i])) << 32) | i;
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<std::uint32_t> order(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) order[i] = static_cast<std::uint32_t>(keyed[i]);
+  const std::size_t n = points.size();
+  std::vector<std::uint32_t> key(n), order(n), key_next(n), order_next(n);
+#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
+  for (std::size_t i = 0; i < n; ++i) key[i] = locality_key(points[i]);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+  // Least-significant-digit radix sort, 8 bits a pass: stable, so from the identity ties stay in
+  // index order (the order of one sort by key then index). The merged sources sort every
+  // evaluation's points twice; at N = 4000 a comparison sort of key-index words was ~4 % of an
+  // elongation run's profile, these four counting passes a fraction of that.
+  for (int shift = 0; shift < 32; shift += 8) {
+    std::size_t count[257] = {};
+    for (std::size_t i = 0; i < n; ++i) ++count[((key[i] >> shift) & 0xFFu) + 1];
+    if (n == 0 || count[((key[0] >> shift) & 0xFFu) + 1] == n) continue;  // one digit: nothing moves
+    for (int d = 0; d < 256; ++d) count[d + 1] += count[d];
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t slot = count[(key[i] >> shift) & 0xFFu]++;
+      key_next[slot] = key[i];
+      order_next[slot] = order[i];
+    }
+    key.swap(key_next);
+    order.swap(order_next);
+  }
   return order;
 }
 

@@ -16,6 +16,8 @@
 #include "kinsph/kernels/density_sum.hpp"
 #include "kinsph/search/brute_force_search.hpp"
 #include "kinsph/search/cell_list_search.hpp"
+#include "kinsph/search/locality_order.hpp"
+#include "invalid_argument_support.hpp"
 #include "test_density_support.hpp"
 
 using namespace kinsph;
@@ -178,6 +180,38 @@ TEST_CASE("queries summed in groups match queries summed one by one") {
       check_close(grouped, single, 0.05);
     }
   }
+}
+
+// A caller that has the points' locality order (the merged sources do) may hand it in: that order
+// gives the bits of the call that sorts for itself, any other permutation the same pairs and the
+// same values to rounding, and what is no permutation is refused by name.
+TEST_CASE("point sums with their grouping order given") {
+  ParticleStore store = mixed_state(3003, 19);
+  CellListSearch search;
+  search.build(store);
+  DensityEstimator est(KernelKind::wendland);
+  est.prepare(store);
+  std::vector<Eigen::Vector3d> points(store.size()), g_own(store.size()), g_given(store.size()),
+      g_identity(store.size());
+  for (std::size_t i = 0; i < store.size(); ++i) points[(i * 1000) % store.size()] = {store.x[i], store.y[i], store.z[i]};
+  std::vector<double> own(store.size()), given(store.size()), identity(store.size());
+  const std::uint64_t pairs = est.density_and_gradient_at(search, store, points, own, g_own);
+  const std::vector<std::uint32_t> order = locality_order(points);
+  CHECK(est.density_and_gradient_at(search, store, points, order, given, g_given) == pairs);
+  CHECK(given == own);
+  CHECK(g_given == g_own);
+  std::vector<std::uint32_t> in_index_order(points.size());
+  for (std::uint32_t k = 0; k < in_index_order.size(); ++k) in_index_order[k] = k;
+  CHECK(est.density_and_gradient_at(search, store, points, in_index_order, identity, g_identity) == pairs);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    REQUIRE(identity[i] == doctest::Approx(own[i]).epsilon(1e-12));
+    REQUIRE((g_identity[i] - g_own[i]).norm() <= 1e-12 * (1.0 + g_own[i].norm()));
+  }
+  std::vector<std::uint32_t> doubled = order;
+  doubled[1] = doubled[0];
+  CHECK(kinsph_test::parameter_of([&] { est.density_and_gradient_at(search, store, points, doubled, given, g_given); }) == "order");
+  const std::span<const std::uint32_t> short_order(order.data(), order.size() - 1);
+  CHECK(kinsph_test::parameter_of([&] { est.density_and_gradient_at(search, store, points, short_order, given, g_given); }) == "order.size()");
 }
 
 // A search is free to name a query's ranges in any order: one that names the upper half of the

@@ -46,6 +46,22 @@ TEST_CASE("the order is a permutation, a function of the points alone") {
   CHECK(locality_order(std::span<const Eigen::Vector3d>{}).empty());
 }
 
+TEST_CASE("the order sorts by key, ties by index (against a comparison sort)") {
+  // Duplicates, antipodes and face edges give equal keys: their ties must come out by index.
+  auto p = random_points(3000, 4);
+  for (std::size_t i = 0; i < 600; ++i) p.push_back(i % 2 ? -p[i] : p[i]);
+  for (int axis = 0; axis < 3; ++axis) p.push_back(Eigen::Vector3d::Unit(axis)), p.push_back(-Eigen::Vector3d::Unit(axis));
+  std::vector<std::uint32_t> expected(p.size());
+  for (std::uint32_t i = 0; i < expected.size(); ++i) expected[i] = i;
+  std::sort(expected.begin(), expected.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t ka = locality_key(p[a]), kb = locality_key(p[b]);
+    return ka != kb ? ka < kb : a < b;
+  });
+  CHECK(locality_order(p) == expected);
+  const std::vector<Eigen::Vector3d> one{Eigen::Vector3d::UnitZ()};
+  CHECK(locality_order(one) == std::vector<std::uint32_t>{0});
+}
+
 TEST_CASE("u and -u share a key; the axes and coordinates at +-1 stay on their face") {
   for (const auto& u : random_points(1000, 2)) REQUIRE(locality_key(u) == locality_key(-u));
   for (int axis = 0; axis < 3; ++axis) {

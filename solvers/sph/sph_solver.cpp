@@ -132,7 +132,8 @@ bool SphSolver::merged_density_and_gradient() {
   estimator_.prepare(merged_, factor);
   query_gradient_.resize(n);
   // ψ straight into the store (the sources are the merged store, not this one).
-  estimator_.density_and_gradient_at(merged_search_, merged_, query_points_, std::span(store_.psi.data(), n),
+  // The runs' order is the point sums' own (locality_order of the same points): given, not sorted again.
+  estimator_.density_and_gradient_at(merged_search_, merged_, query_points_, order, std::span(store_.psi.data(), n),
                                      query_gradient_);
   for (std::size_t i = 0; i < n; ++i)
     store_.gx[i] = query_gradient_[i].x(), store_.gy[i] = query_gradient_[i].y(), store_.gz[i] = query_gradient_[i].z();
