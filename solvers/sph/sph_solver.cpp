@@ -172,11 +172,13 @@ void SphSolver::evaluate_rates(double t) {
           }
           apply_adaptive_widths(*width_rule_, store_);
         }
-        search.build(store_);
         // Merging reads each particle's previous ψ; the first evaluation has none and sums in full,
-        // as does one where no run would merge.
+        // as does one where no run would merge. A merged evaluation sums over its own store and
+        // search, so the particles' cell list is built only for the plain sums (it was ~3 % of a
+        // merged elongation run, serial).
         source_count_ = store_.size();
         if (!(options_.source_cap > 0.0 && store_.psi[0] > 0.0 && merged_density_and_gradient())) {
+          search.build(store_);
           estimator_.prepare(store_);
           estimator_.density_and_gradient(search, store_);
         }
