@@ -22,8 +22,7 @@ Eigen::Matrix3d particle_second_moment(const ParticleStore& store) {
   const double* x = store.x.data();
   const double* y = store.y.data();
   const double* z = store.z.data();
-#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
-  for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(blocks); ++b) {
+  for_each_index(static_cast<std::ptrdiff_t>(blocks), n >= light_loop_parallel_from, [&](std::ptrdiff_t b) {
     std::array<double, 6> s{};
     const std::size_t end = std::min(n, (static_cast<std::size_t>(b) + 1) * block);
     for (std::size_t j = static_cast<std::size_t>(b) * block; j < end; ++j) {
@@ -31,7 +30,7 @@ Eigen::Matrix3d particle_second_moment(const ParticleStore& store) {
       s[3] += y[j] * y[j], s[4] += y[j] * z[j], s[5] += z[j] * z[j];
     }
     partial[static_cast<std::size_t>(b)] = s;
-  }
+  });
   std::array<double, 6> t{};
   for (const auto& s : partial)
     for (int k = 0; k < 6; ++k) t[k] += s[k];

@@ -25,8 +25,12 @@ template <class T>
 void permute(AlignedVector<T>& a, std::span<const std::uint32_t> order, AlignedVector<T>& scratch, bool threaded) {
   scratch.resize(a.size());
   const auto n = static_cast<std::ptrdiff_t>(order.size());
-#pragma omp parallel for schedule(static) if (threaded)
-  for (std::ptrdiff_t k = 0; k < n; ++k) scratch[k] = a[order[k]];
+  if (threaded) {
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k) scratch[k] = a[order[k]];
+  } else {
+    for (std::ptrdiff_t k = 0; k < n; ++k) scratch[k] = a[order[k]];  // no team of one (parallel_threshold.hpp)
+  }
   a.swap(scratch);
 }
 

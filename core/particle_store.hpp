@@ -123,8 +123,8 @@ template <class WidthOf>
 void ParticleStore::set_widths(WidthOf&& width_of) {
   const auto n = static_cast<std::ptrdiff_t>(size());
   // A cosine per particle: light (core/parallel_threshold.hpp). Each slot is written once.
-#pragma omp parallel for schedule(static) if (size() >= light_loop_parallel_from)
-  for (std::ptrdiff_t i = 0; i < n; ++i) store_width(static_cast<std::size_t>(i), width_of(static_cast<std::size_t>(i)));
+  for_each_index(n, size() >= light_loop_parallel_from,
+                 [&](std::ptrdiff_t i) { store_width(static_cast<std::size_t>(i), width_of(static_cast<std::size_t>(i))); });
   bump_version();
 }
 

@@ -55,8 +55,8 @@ void DensityEstimator::prepare(const ParticleStore& store) {
     return;
   }
   const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (n >= moderate_loop_parallel_from)
-  for (std::ptrdiff_t j = 0; j < count; ++j) constants(width[j], &scale_weight_[2 * j]);
+  for_each_index(count, n >= moderate_loop_parallel_from,
+                 [&](std::ptrdiff_t j) { constants(width[j], &scale_weight_[2 * j]); });
 }
 
 void DensityEstimator::prepare(const ParticleStore& store, std::span<const double> source_factor) {

@@ -62,8 +62,7 @@ Sums reduce(const ParticleStore& store, Weights&& weights) {
   const std::size_t blocks = (n + block_size - 1) / block_size;
   std::vector<Sums> partial(blocks);
   const auto nb = static_cast<std::ptrdiff_t>(blocks);
-#pragma omp parallel for schedule(static) if (n >= moderate_loop_parallel_from)
-  for (std::ptrdiff_t b = 0; b < nb; ++b) {
+  for_each_index(nb, n >= moderate_loop_parallel_from, [&](std::ptrdiff_t b) {
     Sums s;
     auto w = weights;  // per-thread copy (it may cache the last width's integrals)
     const std::size_t end = std::min(n, (static_cast<std::size_t>(b) + 1) * block_size);
@@ -80,7 +79,7 @@ Sums reduce(const ParticleStore& store, Weights&& weights) {
         }
     }
     partial[b] = s;
-  }
+  });
   Sums total;
   for (const Sums& s : partial) {
     total.w0 += s.w0;

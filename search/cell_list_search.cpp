@@ -43,12 +43,11 @@ void CellListSearch::fold(const ParticleStore& store) {
   std::vector<std::array<double, 3>>& p = folded_;
   p.resize(store.size());
   const auto count = static_cast<std::ptrdiff_t>(store.size());
-#pragma omp parallel for schedule(static) if (count >= parallel_from)
-  for (std::ptrdiff_t j = 0; j < count; ++j) {
+  for_each_index(count, count >= parallel_from, [&](std::ptrdiff_t j) {
     const Eigen::Vector3d q = frame * Eigen::Vector3d(store.x[j], store.y[j], store.z[j]);
     const double s = q[2] < 0.0 ? -1.0 : 1.0;
     p[j] = {s * q[0], s * q[1], s * q[2]};
-  }
+  });
 }
 
 std::size_t CellListSearch::size_grids(const search_detail::WidthClasses& wc) {
@@ -101,8 +100,7 @@ void CellListSearch::counting_sort(const search_detail::WidthClasses& wc, std::s
   key.resize(n);
   cell_start_.assign(total_cells + 1, 0);
   const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (count >= parallel_from)
-  for (std::ptrdiff_t j = 0; j < count; ++j) {
+  for_each_index(count, count >= parallel_from, [&](std::ptrdiff_t j) {
     const Grid& g = grid_[wc.class_of[j]];
     const int c0 = cell_coord(p[j][0], g.lo[0], g.inv_edge, g.n[0]);
     const int c1 = cell_coord(p[j][1], g.lo[1], g.inv_edge, g.n[1]);
@@ -111,7 +109,7 @@ void CellListSearch::counting_sort(const search_detail::WidthClasses& wc, std::s
              (static_cast<std::size_t>(c2) * static_cast<std::size_t>(g.n[1]) + static_cast<std::size_t>(c1)) *
                  static_cast<std::size_t>(g.n[0]) +
              static_cast<std::size_t>(c0);
-  }
+  });
   for (std::size_t j = 0; j < n; ++j) ++cell_start_[key[j] + 1];
   for (std::size_t c = 0; c < total_cells; ++c) cell_start_[c + 1] += cell_start_[c];
   // Permute with the cell starts themselves as insertion cursors (each ends at the next cell's

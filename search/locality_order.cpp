@@ -47,8 +47,7 @@ std::vector<std::uint32_t> locality_order(std::span<const Eigen::Vector3d> point
     throw_invalid("points", points.size(), "at most 2^32 - 1 points");
   const std::size_t n = points.size();
   std::vector<std::uint32_t> key(n), order(n), key_next(n), order_next(n);
-#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
-  for (std::size_t i = 0; i < n; ++i) key[i] = locality_key(points[i]);
+  for_each_index(n, n >= light_loop_parallel_from, [&](std::size_t i) { key[i] = locality_key(points[i]); });
   for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
   // Least-significant-digit radix sort, 8 bits a pass: stable, so from the identity ties stay in
   // index order (the order of one sort by key then index). The merged sources sort every

@@ -23,12 +23,15 @@ void classify_widths(const ParticleStore& store, WidthClasses& wc) {
   wc.class_of.resize(n);
   if (n == 0) return;
   const auto count = static_cast<std::ptrdiff_t>(n);
-  constexpr auto parallel_from = static_cast<std::ptrdiff_t>(light_loop_parallel_from);
+  const bool threaded = n >= light_loop_parallel_from;
   double widest = 0.0;  // a max: the same for any thread count
-#pragma omp parallel for schedule(static) reduction(max : widest) if (count >= parallel_from)
-  for (std::ptrdiff_t j = 0; j < count; ++j) widest = std::max(widest, padded_chord_reach(store.cos_support()[j]));
-#pragma omp parallel for schedule(static) if (count >= parallel_from)
-  for (std::ptrdiff_t j = 0; j < count; ++j) {
+  if (threaded) {
+#pragma omp parallel for schedule(static) reduction(max : widest)
+    for (std::ptrdiff_t j = 0; j < count; ++j) widest = std::max(widest, padded_chord_reach(store.cos_support()[j]));
+  } else {
+    for (std::ptrdiff_t j = 0; j < count; ++j) widest = std::max(widest, padded_chord_reach(store.cos_support()[j]));
+  }
+  for_each_index(count, threaded, [&](std::ptrdiff_t j) {
     const double r = padded_chord_reach(store.cos_support()[j]);
     // frexp gives (widest/r)² = m·2^e with m in [0.5, 1): floor(log2((widest/r)²)) = e − 1,
     // identically on every machine (no log2 rounding at class boundaries).
@@ -36,7 +39,7 @@ void classify_widths(const ParticleStore& store, WidthClasses& wc) {
     const double ratio = widest / r;
     std::frexp(ratio * ratio, &e);
     wc.class_of[j] = static_cast<std::uint8_t>(std::clamp(e - 1, 0, max_width_classes - 1));
-  }
+  });
   // A class's reach is its member with the smallest cos(2h): padded_chord_reach is monotone
   // (correctly rounded operations keep the order), so this is exactly the largest member reach
   // without a third square root per particle.

@@ -23,12 +23,11 @@ void bingham_pilot_density(const Eigen::Matrix3d& uu, const ParticleStore& store
   double* out = psi.data();
   // The geometric mean of the Bingham density and the isotropic one (header: why ψ^(−1/4)).
   const double log_iso = std::log(0.25 / std::numbers::pi);
-#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
-  for (std::size_t i = 0; i < n; ++i) {
+  for_each_index(n, n >= light_loop_parallel_from, [&](std::size_t i) {
     const double q = b00 * x[i] * x[i] + b11 * y[i] * y[i] + b22 * z[i] * z[i] + b01 * x[i] * y[i] +
                      b02 * x[i] * z[i] + b12 * y[i] * z[i];
     out[i] = std::exp(0.5 * (q - log_z + log_iso));
-  }
+  });
 }
 
 }  // namespace kinsph

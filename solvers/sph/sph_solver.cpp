@@ -203,9 +203,9 @@ void SphSolver::evaluate_rates(double t) {
   const double* gy = store_.gy.data();
   const double* gz = store_.gz.data();
   // This and the driver's other per-particle loops do a few nanoseconds of work a particle, so
-  // they take threads only from light_loop_parallel_from on (core/parallel_threshold.hpp).
-#pragma omp parallel for simd schedule(static) if (n >= light_loop_parallel_from)
-  for (std::size_t i = 0; i < n; ++i) {
+  // they take threads only from light_loop_parallel_from on, and below it enter no parallel
+  // region at all (core/parallel_threshold.hpp).
+  auto rate = [&](std::size_t i) {
     const double mx = m00 * x[i] + m01 * y[i] + m02 * z[i];
     const double my = m10 * x[i] + m11 * y[i] + m12 * z[i];
     const double mz = m20 * x[i] + m21 * y[i] + m22 * z[i];
@@ -214,6 +214,13 @@ void SphSolver::evaluate_rates(double t) {
     vx[i] = mx - umu * x[i] - gx[i] * inv_psi;
     vy[i] = my - umu * y[i] - gy[i] * inv_psi;
     vz[i] = mz - umu * z[i] - gz[i] * inv_psi;
+  };
+  if (n >= light_loop_parallel_from) {
+#pragma omp parallel for simd schedule(static)
+    for (std::size_t i = 0; i < n; ++i) rate(i);
+  } else {
+#pragma omp simd
+    for (std::size_t i = 0; i < n; ++i) rate(i);
   }
 }
 
@@ -222,36 +229,33 @@ void SphSolver::save_rates(int stage) {
   auto& ky = ky_[stage];
   auto& kz = kz_[stage];
   const std::size_t n = store_.size();
-#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
-  for (std::size_t k = 0; k < n; ++k) {
+  for_each_index(n, n >= light_loop_parallel_from, [&](std::size_t k) {
     const std::uint32_t p = store_.id[k];
     kx[p] = store_.vx[k];
     ky[p] = store_.vy[k];
     kz[p] = store_.vz[k];
-  }
+  });
 }
 
 void SphSolver::save_start() {
   const std::size_t n = store_.size();
-#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
-  for (std::size_t k = 0; k < n; ++k) {
+  for_each_index(n, n >= light_loop_parallel_from, [&](std::size_t k) {
     const std::uint32_t p = store_.id[k];
     ux0_[p] = store_.x[k];
     uy0_[p] = store_.y[k];
     uz0_[p] = store_.z[k];
     h0_[p] = store_.h()[k];
-  }
+  });
 }
 
 void SphSolver::restore_start() {
   const std::size_t n = store_.size();
-#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
-  for (std::size_t k = 0; k < n; ++k) {
+  for_each_index(n, n >= light_loop_parallel_from, [&](std::size_t k) {
     const std::uint32_t p = store_.id[k];
     store_.x[k] = ux0_[p];
     store_.y[k] = uy0_[p];
     store_.z[k] = uz0_[p];
-  }
+  });
   store_.set_widths([&](std::size_t k) { return h0_[store_.id[k]]; });
 }
 
@@ -263,8 +267,7 @@ void SphSolver::set_stage_positions(double dt, std::span<const double> weights, 
   // fewer per stage (≈ 20 µs each on this VM, a visible share of a 5 ms step at N = 10⁴).
   const std::size_t n = store_.size();
   const int stages = static_cast<int>(weights.size());
-#pragma omp parallel for schedule(static) if (n >= light_loop_parallel_from)
-  for (std::size_t k = 0; k < n; ++k) {
+  for_each_index(n, n >= light_loop_parallel_from, [&](std::size_t k) {
     const std::uint32_t p = store_.id[k];
     if (save_stage >= 0) {
       kx_[save_stage][p] = store_.vx[k];
@@ -283,7 +286,7 @@ void SphSolver::set_stage_positions(double dt, std::span<const double> weights, 
     store_.x[k] = px * inv;
     store_.y[k] = py * inv;
     store_.z[k] = pz * inv;
-  }
+  });
 }
 
 double SphSolver::stable_step() const {
@@ -330,10 +333,15 @@ void SphSolver::check_state(double dt) const {
   auto bad_density = [&](std::ptrdiff_t k) { return !(store_.psi[k] > 0.0) || !std::isfinite(store_.psi[k]); };
   std::ptrdiff_t fast = count, broken = count;
   // One loop for both scans (particle ids and slots both run over 0..N−1): one thread wake-up.
-#pragma omp parallel for schedule(static) reduction(min : fast, broken) if (n >= light_loop_parallel_from)
-  for (std::ptrdiff_t i = 0; i < count; ++i) {
-    if (!(displacement(i) <= std::numbers::pi / 2)) fast = std::min(fast, i);
-    if (off_sphere(i) || bad_density(i)) broken = std::min(broken, i);
+  auto scan = [&](std::ptrdiff_t i, std::ptrdiff_t& first_fast, std::ptrdiff_t& first_broken) {
+    if (!(displacement(i) <= std::numbers::pi / 2)) first_fast = std::min(first_fast, i);
+    if (off_sphere(i) || bad_density(i)) first_broken = std::min(first_broken, i);
+  };
+  if (n >= light_loop_parallel_from) {
+#pragma omp parallel for schedule(static) reduction(min : fast, broken)
+    for (std::ptrdiff_t i = 0; i < count; ++i) scan(i, fast, broken);
+  } else {
+    for (std::ptrdiff_t i = 0; i < count; ++i) scan(i, fast, broken);  // no team of one
   }
   if (fast < count) {
     std::ostringstream os;
