@@ -23,23 +23,32 @@ std::uint32_t spread_bits(std::uint32_t v) noexcept {
   return v;
 }
 
-std::uint32_t cell_of(double t) noexcept {  // t in [−1, 1] → 0 … 2^bits − 1
+// t in [−1, 1] → 0 … 2^bits − 1, i.e. clamp(floor((t + 1)/2 · 2^bits)): the argument of the cast is
+// positive, where the truncation is the floor (no libm floor on the baseline instruction set; NaN → 0).
+std::uint32_t cell_of(double t) noexcept {
   constexpr double cells = 1 << bits;
-  const double c = std::floor((t + 1.0) * 0.5 * cells);
-  return static_cast<std::uint32_t>(std::clamp(c, 0.0, cells - 1.0));
+  const double c = (t + 1.0) * (0.5 * cells);
+  return c >= cells - 1.0 ? static_cast<std::uint32_t>(cells - 1.0) : c > 0.0 ? static_cast<std::uint32_t>(c) : 0u;
 }
 
 }  // namespace
 
 std::uint32_t locality_key(const Eigen::Vector3d& u) noexcept {
-  int axis = 0;
-  for (int k = 1; k < 3; ++k)
-    if (std::abs(u[k]) > std::abs(u[axis])) axis = k;
-  const double top = std::abs(u[axis]);
+  // The first axis of the largest |component|, by selects rather than a loop (the keys are a
+  // visible share of a small merged-source step).
+  const double ax = std::abs(u[0]), ay = std::abs(u[1]), az = std::abs(u[2]);
+  const bool y_over_x = ay > ax;
+  const double top_xy = y_over_x ? ay : ax;
+  const bool z_top = az > top_xy;
+  const double top = z_top ? az : top_xy;
   if (!(top > 0.0)) return 0;  // not a unit vector: any key will do, the caller checks
-  const double fold = u[axis] < 0.0 ? -1.0 / top : 1.0 / top;
-  const std::uint32_t a = cell_of(fold * u[(axis + 1) % 3]), b = cell_of(fold * u[(axis + 2) % 3]);
-  return (static_cast<std::uint32_t>(axis) << (2 * bits)) | spread_bits(a) | (spread_bits(b) << 1);
+  const double lead = z_top ? u[2] : y_over_x ? u[1] : u[0];
+  const double next = z_top ? u[0] : y_over_x ? u[2] : u[1];   // u[(axis + 1) % 3]
+  const double after = z_top ? u[1] : y_over_x ? u[0] : u[2];  // u[(axis + 2) % 3]
+  const std::uint32_t axis = z_top ? 2u : y_over_x ? 1u : 0u;
+  const double fold = (lead < 0.0 ? -1.0 : 1.0) / top;
+  const std::uint32_t a = cell_of(fold * next), b = cell_of(fold * after);
+  return (axis << (2 * bits)) | spread_bits(a) | (spread_bits(b) << 1);
 }
 
 std::vector<std::uint32_t> locality_order(std::span<const Eigen::Vector3d> points) {

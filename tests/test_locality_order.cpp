@@ -46,6 +46,32 @@ TEST_CASE("the order is a permutation, a function of the points alone") {
   CHECK(locality_order(std::span<const Eigen::Vector3d>{}).empty());
 }
 
+// The key as the header defines it, written out plainly: the face of the first axis of the largest
+// |component|, the other two coordinates (in cyclic order) over the signed largest, on a 2^15 grid
+// of [−1, 1], interleaved bit by bit with the first in the even bits.
+std::uint32_t reference_key(const Eigen::Vector3d& u) {
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(u[k]) > std::abs(u[axis])) axis = k;
+  auto cell = [&](double t) {
+    const double c = std::floor((t + 1.0) * 0.5 * 32768.0);
+    return static_cast<std::uint32_t>(std::clamp(c, 0.0, 32767.0));
+  };
+  const double fold = (u[axis] < 0.0 ? -1.0 : 1.0) / std::abs(u[axis]);  // as the header's, to the last bit
+  const std::uint32_t a = cell(fold * u[(axis + 1) % 3]), b = cell(fold * u[(axis + 2) % 3]);
+  std::uint32_t key = static_cast<std::uint32_t>(axis) << 30;
+  for (int bit = 0; bit < 15; ++bit) key |= ((a >> bit) & 1u) << (2 * bit) | ((b >> bit) & 1u) << (2 * bit + 1);
+  return key;
+}
+
+TEST_CASE("the key is the one the header defines") {
+  auto p = random_points(20000, 5);
+  for (int axis = 0; axis < 3; ++axis) p.push_back(Eigen::Vector3d::Unit(axis)), p.push_back(-Eigen::Vector3d::Unit(axis));
+  p.push_back(Eigen::Vector3d(1, 1, 0).normalized()), p.push_back(Eigen::Vector3d(0, -1, 1).normalized());
+  p.push_back(Eigen::Vector3d(-1, 1, 1).normalized()), p.push_back(Eigen::Vector3d(1, 0, -1).normalized());
+  for (const auto& u : p) REQUIRE(locality_key(u) == reference_key(u));
+}
+
 TEST_CASE("the order sorts by key, ties by index (against a comparison sort)") {
   // Duplicates, antipodes and face edges give equal keys: their ties must come out by index.
   auto p = random_points(3000, 4);
