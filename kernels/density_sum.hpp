@@ -74,9 +74,10 @@ class DensityEstimator {
                                         std::span<const Eigen::Vector3d> points, std::span<double> out,
                                         std::span<Eigen::Vector3d> gradient) const;
   /// The same with the points' grouping order given: any permutation of 0…points.size()−1 gives
-  /// the same sums (each query keeps only its own pairs), locality_order(points) the fast ones and
-  /// the bits of the call above; a caller that already has that order saves its sort.
-  /// InvalidArgument("order") if it is no such permutation.
+  /// the same pairs and the same values to rounding (each query keeps only its own pairs; the
+  /// groups set the summation order), locality_order(points) the fast ones and the bits of the
+  /// call above; a caller that already has that order saves its sort. InvalidArgument
+  /// ("order.size()") if its size is not points.size(), ("order") if it is no permutation.
   template <class Search>
   std::uint64_t density_and_gradient_at(const Search& search, const ParticleStore& store,
                                         std::span<const Eigen::Vector3d> points,
@@ -267,10 +268,10 @@ std::uint64_t DensityEstimator::run_at_points(const Search& search, const Partic
   if (!given_order.empty()) {
     if (given_order.size() != points.size())
       throw_invalid("order.size()", given_order.size(), "equal to points.size()");
-    std::vector<bool> seen(points.size());
+    std::vector<char> seen(points.size(), 0);
     for (const std::uint32_t i : given_order) {
       if (i >= points.size() || seen[i]) throw_invalid("order", i, "a permutation of 0 ... points.size() - 1");
-      seen[i] = true;
+      seen[i] = 1;
     }
   }
   const pair_sums::Sources src = sources_for(store);

@@ -1,6 +1,5 @@
 #include "kinsph/search/locality_order.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 

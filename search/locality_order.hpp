@@ -4,10 +4,11 @@
 // that order, in groups that share one pass over their candidates.
 //
 // Key: u and −u are folded together (the searches bin them so: both have the same candidates),
-// onto the face of the cube map of the axis of the largest |component|, made positive; on that
-// face the other two coordinates over the largest, in [−1, 1], on a 2^15 grid, interleaved bit by
-// bit (Morton order), so that points in one small square of the face are consecutive at every
-// scale. Ties go by index: the order is a function of the points alone.
+// onto the face of the cube map of the axis of the largest |component| (the first such axis on a
+// tie), made positive; on that face the other two coordinates (in cyclic order) over the largest,
+// in [−1, 1], on a 2^15 grid, interleaved bit by bit (Morton order, the first in the even bits),
+// so that points in one small square of the face are consecutive at every scale. Ties go by
+// index: the order is a function of the points alone.
 #include <Eigen/Dense>
 #include <cstdint>
 #include <span>

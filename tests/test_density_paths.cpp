@@ -17,7 +17,7 @@
 #include "kinsph/search/brute_force_search.hpp"
 #include "kinsph/search/cell_list_search.hpp"
 #include "kinsph/search/locality_order.hpp"
-#include "invalid_argument_support.hpp"
+#include "tests/invalid_argument_support.hpp"
 #include "test_density_support.hpp"
 
 using namespace kinsph;
@@ -203,15 +203,24 @@ TEST_CASE("point sums with their grouping order given") {
   std::vector<std::uint32_t> in_index_order(points.size());
   for (std::uint32_t k = 0; k < in_index_order.size(); ++k) in_index_order[k] = k;
   CHECK(est.density_and_gradient_at(search, store, points, in_index_order, identity, g_identity) == pairs);
+  // Another grouping sums each query's few hundred pairs in another order: relative differences
+  // of a few hundred ε (≈ 1e-13) at most; 1e-12 bounds that. And the order is used: the grouping
+  // of scattered points differs, so somewhere a last bit does.
+  bool any_bit_differs = false;
   for (std::size_t i = 0; i < points.size(); ++i) {
     REQUIRE(identity[i] == doctest::Approx(own[i]).epsilon(1e-12));
     REQUIRE((g_identity[i] - g_own[i]).norm() <= 1e-12 * (1.0 + g_own[i].norm()));
+    any_bit_differs = any_bit_differs || identity[i] != own[i] || g_identity[i] != g_own[i];
   }
+  CHECK(any_bit_differs);
   std::vector<std::uint32_t> doubled = order;
   doubled[1] = doubled[0];
   CHECK(kinsph_test::parameter_of([&] { est.density_and_gradient_at(search, store, points, doubled, given, g_given); }) == "order");
   const std::span<const std::uint32_t> short_order(order.data(), order.size() - 1);
   CHECK(kinsph_test::parameter_of([&] { est.density_and_gradient_at(search, store, points, short_order, given, g_given); }) == "order.size()");
+  CHECK(kinsph_test::parameter_of([&] {
+          est.density_and_gradient_at(search, store, points, std::span<const std::uint32_t>{}, given, g_given);
+        }) == "order.size()");
 }
 
 // A search is free to name a query's ranges in any order: one that names the upper half of the

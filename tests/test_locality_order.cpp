@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -86,6 +87,26 @@ TEST_CASE("the order sorts by key, ties by index (against a comparison sort)") {
   CHECK(locality_order(p) == expected);
   const std::vector<Eigen::Vector3d> one{Eigen::Vector3d::UnitZ()};
   CHECK(locality_order(one) == std::vector<std::uint32_t>{0});
+  // Every key equal (a point and its antipode, repeated): every digit pass is skipped, the
+  // identity stays. Keys that differ only in the face bits (the axes): one pass moves them.
+  std::vector<Eigen::Vector3d> same;
+  for (int k = 0; k < 40; ++k) same.push_back(k % 2 ? -p[7] : p[7]);
+  std::vector<std::uint32_t> identity(same.size());
+  for (std::uint32_t i = 0; i < identity.size(); ++i) identity[i] = i;
+  CHECK(locality_order(same) == identity);
+  const std::vector<Eigen::Vector3d> axes{Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(),
+                                          -Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY()};
+  CHECK(locality_order(axes) == std::vector<std::uint32_t>{2, 1, 4, 0, 3});
+}
+
+TEST_CASE("a zero or non-finite vector gets a key, not undefined behaviour") {
+  // The caller checks for unit vectors; the key only has to be defined (the merged sources ask
+  // for keys before any check).
+  CHECK(locality_key(Eigen::Vector3d::Zero()) == 0u);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CHECK(locality_key(Eigen::Vector3d(nan, 0.5, 0.5)) == 0u);
+  const std::uint32_t k = locality_key(Eigen::Vector3d(1.0, nan, 0.0));
+  CHECK((k >> 30) == 0u);
 }
 
 TEST_CASE("u and -u share a key; the axes and coordinates at +-1 stay on their face") {

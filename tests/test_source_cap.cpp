@@ -62,7 +62,9 @@ TEST_CASE("source_cap in uniaxial elongation: merges, the oracle's error as with
   // kernel's own ⟨chord²⟩ = (5/9) sin²H ≈ 0.56 H², a change of the smoothing by ≈ 3.8/cap = 2.5 %
   // at cap 150 where it merges (an estimate: a run along the locality order may be less compact).
   // The run's error here is mostly that smoothing bias (H² ∝ 1/N), so asked: within 6 % of the
-  // plain run's error (0.9 % measured here, t ≤ 3; 1.7 % to t = 6 in the grid's CSV).
+  // plain run's error (0.9 % measured here, t ≤ 3; 1.7 % to t = 6: time_to_accuracy with the
+  // grid's options, elongation, N = 1000, wendland:fixed+cap150:lagged:200 against
+  // wendland:fixed:lagged:200).
   SpectralOptions so;
   so.L = 32;
   so.tol = 1e-10;

@@ -1,7 +1,7 @@
 #pragma once
 // A solver as Python holds it: the C++ solver, the model it was built with (for the stress at
 // any time, which needs U and κ(t)), and a count of the NumPy views onto its particle arrays.
-// The SPH search reorders the particles into fresh buffers at every step, so a view may not
+// The SPH search reorders the particles into fresh buffers at a step, so a view may not
 // outlive a step: advance_to refuses to move while one is alive (instead of leaving it dangling).
 #include <stdexcept>
 #include <string>

@@ -87,7 +87,14 @@ bool SphSolver::merged_density_and_gradient() {
   merged_.resize(n);  // at most one source per particle; cut to the count below
   merged_mass_.clear();
   query_points_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) query_points_[i] = {store_.x[i], store_.y[i], store_.z[i]};
+  bool finite = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    query_points_[i] = {store_.x[i], store_.y[i], store_.z[i]};
+    finite = finite && std::isfinite(store_.x[i] + store_.y[i] + store_.z[i]);
+  }
+  // A lost position goes to the plain path, whose build names the particle (the merged store's
+  // would name a merged source).
+  if (!finite) return false;
   // Runs of the locality order (u and −u folded together: a member is taken on the first's side).
   const std::vector<std::uint32_t> order = locality_order(query_points_);
   for (std::size_t a = 0; a < n;) {
@@ -174,8 +181,8 @@ void SphSolver::evaluate_rates(double t) {
         }
         // Merging reads each particle's previous ψ; the first evaluation has none and sums in full,
         // as does one where no run would merge. A merged evaluation sums over its own store and
-        // search, so the particles' cell list is built only for the plain sums (it was ~3 % of a
-        // merged elongation run, serial).
+        // search, so the particles' cell list is built only for the plain sums (~3 % of a merged
+        // elongation run, serial).
         source_count_ = store_.size();
         if (!(options_.source_cap > 0.0 && store_.psi[0] > 0.0 && merged_density_and_gradient())) {
           search.build(store_);
