@@ -203,16 +203,13 @@ TEST_CASE("point sums with their grouping order given") {
   std::vector<std::uint32_t> in_index_order(points.size());
   for (std::uint32_t k = 0; k < in_index_order.size(); ++k) in_index_order[k] = k;
   CHECK(est.density_and_gradient_at(search, store, points, in_index_order, identity, g_identity) == pairs);
-  // Another grouping sums each query's few hundred pairs in another order: relative differences
-  // of a few hundred ε (≈ 1e-13) at most; 1e-12 bounds that. And the order is used: the grouping
-  // of scattered points differs, so somewhere a last bit does.
-  bool any_bit_differs = false;
+  // Another grouping may sum each query's few hundred pairs in other vector lanes: relative
+  // differences of a few hundred ε (≈ 1e-13) at most; 1e-12 bounds that. (Whether any bit moves
+  // depends on the instruction set and compiler, so it is not asked.)
   for (std::size_t i = 0; i < points.size(); ++i) {
     REQUIRE(identity[i] == doctest::Approx(own[i]).epsilon(1e-12));
     REQUIRE((g_identity[i] - g_own[i]).norm() <= 1e-12 * (1.0 + g_own[i].norm()));
-    any_bit_differs = any_bit_differs || identity[i] != own[i] || g_identity[i] != g_own[i];
   }
-  CHECK(any_bit_differs);
   std::vector<std::uint32_t> doubled = order;
   doubled[1] = doubled[0];
   CHECK(kinsph_test::parameter_of([&] { est.density_and_gradient_at(search, store, points, doubled, given, g_given); }) == "order");
