@@ -22,10 +22,10 @@ inline constexpr std::size_t moderate_loop_parallel_from = std::size_t{1} << 12;
 
 /// body(i) for i = 0 … n−1, on the thread team (static schedule) where `threaded` (a size against
 /// one of the thresholds above) and otherwise on the calling thread without entering a parallel
-/// region: libgomp starts a team of
-/// one even for `#pragma omp parallel if (false)`, ≈ 1.1 µs and a futex system call each on this VM,
-/// and a small SPH step would pass through ~25 such regions (bench_merged_step, N = 1000: ~15 % of
-/// a 190 µs step). The body must write disjoint slots, so the result is the same either way.
+/// region: libgomp starts a team of one even for `#pragma omp parallel if (false)`, ≈ 1.1 µs and a
+/// futex system call each on this VM, and a small SPH step would pass through ~25 such regions
+/// (bench_merged_step, N = 1000: ~15 % of a 190 µs step). The body must write disjoint slots, so
+/// the result is the same either way.
 template <class Index, class Body>
 inline void for_each_index(Index n, bool threaded, Body&& body) {
   if (threaded) {

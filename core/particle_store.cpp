@@ -25,12 +25,7 @@ template <class T>
 void permute(AlignedVector<T>& a, std::span<const std::uint32_t> order, AlignedVector<T>& scratch, bool threaded) {
   scratch.resize(a.size());
   const auto n = static_cast<std::ptrdiff_t>(order.size());
-  if (threaded) {
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t k = 0; k < n; ++k) scratch[k] = a[order[k]];
-  } else {
-    for (std::ptrdiff_t k = 0; k < n; ++k) scratch[k] = a[order[k]];  // no team of one (parallel_threshold.hpp)
-  }
+  for_each_index(n, threaded, [&](std::ptrdiff_t k) { scratch[k] = a[order[k]]; });
   a.swap(scratch);
 }
 

@@ -59,7 +59,7 @@ std::vector<std::uint32_t> locality_order(std::span<const Eigen::Vector3d> point
   for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
   // Least-significant-digit radix sort, 8 bits a pass: stable, so from the identity ties stay in
   // index order (the order of one sort by key then index). The merged sources sort every
-  // evaluation's points twice; at N = 4000 a comparison sort of key-index words was ~4 % of an
+  // evaluation's points; at N = 4000 a comparison sort of key-index words was ~4 % of an
   // elongation run's profile, these four counting passes a fraction of that.
   for (int shift = 0; shift < 32; shift += 8) {
     std::size_t count[257] = {};

@@ -74,7 +74,9 @@ TEST_CASE("source_cap in uniaxial elongation: merges, the oracle's error as with
   const double plain = rms_uu_error(trajectory(fixed_widths(1000, 200, 0.0), t_end), oracle);
   const int threads = omp_get_max_threads();
   omp_set_num_threads(2);
-  const auto two = trajectory(fixed_widths(1000, 200, 150.0), t_end);
+  SphSolver s(elongation, fixed_widths(1000, 200, 150.0));
+  s.on_warning = {};
+  const auto two = sample_second_moments(s, t_end);
   omp_set_num_threads(1);
   const auto one = trajectory(fixed_widths(1000, 200, 150.0), t_end);
   omp_set_num_threads(threads);
@@ -83,10 +85,7 @@ TEST_CASE("source_cap in uniaxial elongation: merges, the oracle's error as with
   CHECK(merged < 1.06 * plain);
   CHECK(rms_uu_error(one, two) == 0.0);
   // And it did merge: at t = 3 the peak holds ~2000 neighbours per particle, so most particles
-  // sit in runs of ~13 (fewer than a third of N sources is asked; 99 measured).
-  SphSolver s(elongation, fixed_widths(1000, 200, 150.0));
-  s.on_warning = {};
-  s.advance_to(t_end);
+  // sit in runs of ~13 (fewer than a third of N sources is asked; 93 measured).
   MESSAGE("sources at t = 3: " << s.source_count() << " for N = 1000");
   CHECK(s.source_count() < 1000 / 3);
   SphSolver plain_solver(elongation, fixed_widths(1000, 200, 0.0));

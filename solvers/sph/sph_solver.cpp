@@ -132,11 +132,11 @@ bool SphSolver::merged_density_and_gradient() {
   // The build reorders the merged store: carry the masses through its ids.
   for (std::size_t q = 0; q < M; ++q) merged_.id[q] = static_cast<std::uint32_t>(q);
   merged_search_.build(merged_);
-  std::vector<double> factor(M);
   // prepare() weighs each source 1/(2M A): a merged source of m particles carries m·M/N of that.
+  merged_factor_.resize(M);
   for (std::size_t q = 0; q < M; ++q)
-    factor[q] = merged_mass_[merged_.id[q]] * static_cast<double>(M) / static_cast<double>(n);
-  estimator_.prepare(merged_, factor);
+    merged_factor_[q] = merged_mass_[merged_.id[q]] * static_cast<double>(M) / static_cast<double>(n);
+  estimator_.prepare(merged_, merged_factor_);
   query_gradient_.resize(n);
   // ψ straight into the store (the sources are the merged store, not this one).
   // The runs' order is the point sums' own (locality_order of the same points): given, not sorted again.

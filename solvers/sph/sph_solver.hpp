@@ -99,7 +99,7 @@ class SphSolver final : public Solver {
   AlignedVector<double> ux0_, uy0_, uz0_, h0_;
   ParticleStore merged_;                      // merged sources (source_cap)
   CellListSearch merged_search_;
-  std::vector<double> merged_mass_;
+  std::vector<double> merged_mass_, merged_factor_;  // members per run; their mass factors in build order
   std::vector<Eigen::Vector3d> query_points_, query_gradient_;
   bool merged_density_and_gradient();  // false (nothing written) where no run merges
   std::size_t source_count_ = 0;
