@@ -1,4 +1,4 @@
-# Measured by hand-run `kinsph compare` (docs/reproduction.md, seventh session), not by
+# Measured by hand-run `kinsph compare` (docs/reproduction.md, the Fig. 11 drift runs), not by
 # `reproduce all`: these runs take up to 47 minutes each.
 set terminal pngcairo size 960,640 enhanced font 'Sans,12'
 set output 'fig11_drift.png'
