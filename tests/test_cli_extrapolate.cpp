@@ -47,7 +47,7 @@ TEST_CASE("extrapolate: the library's triple of the same runs, and closer to the
   using namespace kinsph;
   // The mixed flow of test_richardson, to t = 3, at the command's defaults: fixed widths of the
   // Wendland C4 kernel, N = 500, H = 0.4472135955 (200 neighbours), Fibonacci start, Euler with
-  // --dt auto.
+  // --dt auto, the runs' step counts in the ratio 1 : 2 : 4 (SphOptions::step_multiple).
   const DoiModel model = kinsph_test::mixed_flow();
   const double t_end = 3.0, H1 = 0.4472135955;
   const std::string csv = kScratch + "/x.csv";
@@ -64,6 +64,7 @@ TEST_CASE("extrapolate: the library's triple of the same runs, and closer to the
     SphOptions o = kinsph_test::fixed_wendland(static_cast<std::size_t>(N), H1 * std::sqrt(500.0 / N),
                                                IntegratorKind::euler, KernelKind::wendland_c4);
     o.auto_step = true;
+    o.step_multiple = static_cast<std::uint32_t>(N / 500);  // the command's: steps 1, 2, 4 × the coarse run's
     runs.push_back(kinsph_test::sph_trajectory(model, o, t_end));
   }
   const auto library = richardson_extrapolate_quadratic(runs[0], 500, runs[1], 1000, runs[2], 2000);
@@ -76,7 +77,7 @@ TEST_CASE("extrapolate: the library's triple of the same runs, and closer to the
   MESSAGE("RMS errors: N = 2000 " << e_fine << ", extrapolated " << e_x);
   // The finest run's error is mostly the H² bias and Euler's O(dt) term, both ∝ 1/N (it halves
   // per doubling: docs/benchmarks.md), which the triple removes with the H⁴ term, leaving the
-  // neighbour-count part and O(1/N³). Asked: 3× (measured 10.7×; 4.0× with the C2 kernel). The
+  // neighbour-count part and O(1/N³). Asked: 3× (measured 12.3×). The
   // neighbour-count part at 200 neighbours (below the 6.8e-5 of the C4 pair (2000, 4000) in
   // docs/benchmarks.md) is under 4 % of the finest run's error here, so the bound fails only if the
   // triple stops removing the 1/N and 1/N² terms.
@@ -86,7 +87,8 @@ TEST_CASE("extrapolate: the library's triple of the same runs, and closer to the
 TEST_CASE("extrapolate: bad input names the option, the value and what is allowed") {
   for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
            {"--runs 4", "--runs"}, {"--runs 2 --model log", "--model"}, {"--model cubic", "--model"},
-           {"--N 0", "--N"}, {"--width fixed --pilot bingham", "--pilot"}}) {
+           {"--N 0", "--N"}, {"--width fixed --pilot bingham", "--pilot"},
+           {"--step-multiple 0", "--step-multiple"}}) {
     const auto r = run("extrapolate --t-end 0.1 " + args);
     INFO(args << ": " << r.err);
     CHECK(r.status == 2);

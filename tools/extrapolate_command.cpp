@@ -33,9 +33,10 @@ struct Level {
   std::vector<Eigen::Matrix3d> uu;
 };
 
-Level run_level(const Options& o, const DoiModel& model, double N, double H, double t_end, double every) {
+Level run_level(const Options& o, const DoiModel& model, double N, double H, std::int64_t step_factor, double t_end,
+                double every) {
   Level level{N, H, 0, {}};
-  const std::unique_ptr<Solver> solver = make_sph_solver_at(o, model, N, H);
+  const std::unique_ptr<Solver> solver = make_sph_solver_at(o, model, N, H, step_factor);
   const auto start = std::chrono::steady_clock::now();
   level.uu = sample_second_moments(*solver, t_end, every);
   level.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -71,7 +72,9 @@ int extrapolate_command(Options& o) {
   std::vector<Level> levels;
   for (int k = 0; k < runs; ++k) {
     const double N = N1 * static_cast<double>(1 << k);
-    levels.push_back(run_level(o, model, N, H1 * std::sqrt(N1 / N), t_end, every));
+    // With --dt auto the run at 2^k N takes 2^k times the coarse run's steps where the limits
+    // halve with N (SphOptions::step_multiple), so the time error extrapolates with the bias.
+    levels.push_back(run_level(o, model, N, H1 * std::sqrt(N1 / N), std::int64_t{1} << k, t_end, every));
     if (!quiet) {
       std::printf("  N = %-8.0f H = %-8.5f final S %.6f [%.2f s]", N, levels.back().H,
                   scalar_order_parameter(levels.back().uu.back()), levels.back().seconds);

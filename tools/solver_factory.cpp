@@ -146,6 +146,7 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
     s.mean_field = pick(o, mean_field_names, s.mean_field);
     s.pilot = pick(o, pilot_names, s.pilot);
     s.source_cap = o.real("source-cap", s.source_cap);
+    s.step_multiple = static_cast<std::uint32_t>(o.integer("step-multiple", s.step_multiple));
     s.seed = static_cast<std::uint64_t>(o.integer("seed", static_cast<std::int64_t>(s.seed)));
     s.init = init;
     return std::make_unique<SphSolver>(model, s);
@@ -180,8 +181,9 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
   return std::make_unique<BrownianSolver>(model, b);
 }
 
-std::unique_ptr<Solver> make_sph_solver_at(Options o, const DoiModel& model, double N, double H) {
+std::unique_ptr<Solver> make_sph_solver_at(Options o, const DoiModel& model, double N, double H, std::int64_t step_factor) {
   o.set("N", std::to_string(static_cast<long long>(N)));
+  if (step_factor != 1) o.set("step-multiple", std::to_string(step_factor * o.integer("step-multiple", 1)));
   char h[32];
   std::snprintf(h, sizeof h, "%.17g", H);  // the width exactly, as the level's arithmetic gave it
   o.set("H", h);

@@ -17,7 +17,7 @@
 //          [--sph-N 300,1000] [--sph-neighbours 30,60] [--sph-dt-fraction 0.5,0.2] [--sph-tol 1e-3,1e-4]
 //          [--sph-integrators euler,heun,rk4,adaptive]
 //          [--sph-init fibonacci,isotropic] [--sph-pilot previous,lagged,bingham] [--sph-width adaptive,fixed]
-//          [--sph-kernel cusp,spline,wendland,wendland-c4] [--sph-richardson 2] [--sph-step initial|auto] [--bd-N 1000,10000] [--bd-dt 0.01,0.003]
+//          [--sph-kernel cusp,spline,wendland,wendland-c4] [--sph-richardson 2] [--sph-step initial|auto] [--sph-step-multiples on|off] [--bd-N 1000,10000] [--bd-dt 0.01,0.003]
 //          [--sph-configs wendland:fixed:lagged:100/200,wendland:adaptive:bingham (instead of the product;
 //           a width fixed+capK also merges sources above K neighbours: SphOptions::source_cap)] [--spectral-L 8,12,16] [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
 // H of an SPH run is chosen from its neighbour count: a particle sees ≈ 2 N H² real + ghost sources.
@@ -168,6 +168,11 @@ struct Grid {
   // widths that can be far past the limit once ψ sharpens); "auto": fraction × the estimate at
   // the current widths before every step (SphOptions::auto_step).
   std::string sph_step = "initial";
+  // With "auto" steps, the fine run of a pair takes SphOptions::step_multiple = the ratio (where
+  // it is an integer) and a triple's runs 1, 2, 4, so the runs of each keep their step counts in
+  // the ratio of their N and the time error extrapolates with the bias (a triple's 4N run is then
+  // a run of its own); "off": 1 for every run (each run's fewest equal steps).
+  bool sph_step_multiples = true;
 };
 
 // The SPH (kernel, width, pilot, neighbour counts) combinations: --sph-configs if given (each
@@ -219,20 +224,23 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   const auto oracle = trajectory([&] { return std::make_unique<SpectralSolver>(c.model, so); }, c.t_end);
 
   std::vector<Run> runs;
-  // Each SPH trajectory by its configuration and N, for the triples: the N of a pair's fine run is
-  // often the next grid N, whose trajectory is then the same (the runs are deterministic) and
-  // its first timing is kept.
-  std::map<std::string, std::map<double, std::pair<Run, std::vector<Eigen::Matrix3d>>>> sph_runs;
+  // Every SPH run by configuration, then by (N, step multiple): a run that serves as a grid point
+  // and as a pair's fine run (N, multiple 1, when multiples are off) is made once, its timing kept.
+  std::map<std::string, std::map<std::pair<double, std::uint32_t>, std::pair<Run, std::vector<Eigen::Matrix3d>>>> sph_runs;
   for (const double Nd : g.sph_N)
     for (const auto& [kernel, width, pilot, neighbour_list] : sph_configs(g))
     for (const double nb : neighbour_list)
       for (const auto& integrator : g.sph_integrators)
         for (const double knob : integrator == "adaptive" ? g.sph_tol : g.sph_dt_fraction)
           for (const auto& init : g.sph_init) {
-           std::vector<Eigen::Matrix3d> coarse;
-           Run coarse_run;
-           for (const double n_run : {Nd, g.sph_richardson > 1 ? Nd * g.sph_richardson : 0.0}) {
-            if (n_run == 0) break;
+           // One run of this configuration at n_run particles and step multiple m (1 unless
+           // --sph-step auto and --sph-step-multiples on); a run already made is reused, with its time.
+           char numbers[64];  // %.17g: every distinct neighbour count and step fraction or tolerance
+           std::snprintf(numbers, sizeof numbers, "%.17g:%.17g", nb, knob);
+           auto& made = sph_runs[kernel + ":" + width + ":" + pilot + ":" + numbers + ":" + integrator + ":" + init];
+           auto run_at = [&](double n_run, std::uint32_t m) -> const std::pair<Run, std::vector<Eigen::Matrix3d>>& {
+            if (!(g.sph_step == "auto" && g.sph_step_multiples)) m = 1;
+            if (const auto it = made.find({n_run, m}); it != made.end()) return it->second;
             Run r;
             r.method = "sph";
             r.N = static_cast<std::size_t>(n_run);
@@ -262,6 +270,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
               // The step follows the widths: knob × the stable-step estimate before every step.
               o.auto_step = true;
               o.step_safety = knob;
+              o.step_multiple = m;
               o.dt = knob * SphSolver(c.model, o).stable_step();  // the first step; recorded as t = 0's
               r.dt = o.dt;
             } else {
@@ -275,59 +284,51 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
                               return s;
                             },
                             c.t_end, oracle);
-            char numbers[64];  // %.17g: every distinct neighbour count and step fraction or tolerance
-            std::snprintf(numbers, sizeof numbers, "%.17g:%.17g", nb, knob);
-            const std::string config = kernel + ":" + width + ":" + pilot + ":" + numbers + ":" + integrator + ":" + init;
-            sph_runs[config].try_emplace(n_run, r, uu);
-            // The coarse run of a Richardson pair is a grid point of its own only if that N is
-            // in the grid (it is: it is the loop's N); the fine one is added only through the pair.
-            if (n_run == Nd) {
-              runs.push_back(r);
-              coarse = std::move(uu);
-              coarse_run = r;
-            } else {
-              Run x = r;
-              x.method = "sph-rx";
-              x.N = coarse_run.N;  // the pair is named by its coarse run: N and N·ratio
-              x.H = coarse_run.H;
-              x.dt = coarse_run.dt;
-              x.wall = coarse_run.wall + r.wall;
-              x.cpu = coarse_run.cpu + r.cpu;
-              if (coarse.empty() || uu.empty()) {
-                x.status = "failed";
-                x.error = NAN;  // not the fine run's
-              } else {
-                x.error = rms_uu_error(richardson_extrapolate(coarse, Nd, uu, n_run), oracle);
-              }
-              print_run(x);
-              runs.push_back(x);
-            }
+            return made.try_emplace({n_run, m}, r, std::move(uu)).first->second;
+           };
+           // The grid point itself; its pair with the run at ratio × N, whose steps are ratio × as
+           // many where the limits scale (SphOptions::step_multiple); and, where the grid also has
+           // 2N, the triple (N, 2N, 4N) with multiples 1, 2, 4 (a run at 4N of its own).
+           const auto& [coarse_run, coarse] = run_at(Nd, 1);
+           runs.push_back(coarse_run);
+           if (!(g.sph_richardson > 1)) continue;
+           const double ratio = g.sph_richardson;
+           const auto ratio_multiple = static_cast<std::uint32_t>(ratio == std::floor(ratio) ? ratio : 1);
+           const auto& [fine_run, fine] = run_at(Nd * ratio, ratio_multiple);
+           Run x = fine_run;
+           x.method = "sph-rx";
+           x.N = coarse_run.N;  // the pair is named by its coarse run: N and N·ratio
+           x.H = coarse_run.H;
+           x.dt = coarse_run.dt;
+           x.wall = coarse_run.wall + fine_run.wall;
+           x.cpu = coarse_run.cpu + fine_run.cpu;
+           if (coarse.empty() || fine.empty()) {
+             x.status = "failed";
+             x.error = NAN;  // not the fine run's
+           } else {
+             x.error = rms_uu_error(richardson_extrapolate(coarse, Nd, fine, Nd * ratio), oracle);
+           }
+           print_run(x);
+           runs.push_back(x);
+           if (ratio != 2 || std::find(g.sph_N.begin(), g.sph_N.end(), 2 * Nd) == g.sph_N.end()) continue;
+           const auto& [finest_run, finest] = run_at(4 * Nd, 4);
+           for (const bool quadratic : {true, false}) {
+             Run y = coarse_run;
+             y.method = quadratic ? "sph-rx3" : "sph-rxlog";  // named by its coarse run: N, 2N and 4N
+             y.wall = coarse_run.wall + fine_run.wall + finest_run.wall;
+             y.cpu = coarse_run.cpu + fine_run.cpu + finest_run.cpu;
+             if (coarse.empty() || fine.empty() || finest.empty()) {
+               y.status = "failed";
+               y.error = NAN;
+             } else {
+               y.error = rms_uu_error(quadratic ? richardson_extrapolate_quadratic(coarse, Nd, fine, 2 * Nd, finest, 4 * Nd)
+                                                : richardson_extrapolate_log(coarse, Nd, fine, 2 * Nd, finest, 4 * Nd),
+                                      oracle);
+             }
+             print_run(y);
+             runs.push_back(y);
            }
           }
-  for (const auto& [config, by_N] : sph_runs)
-      for (const auto& [n1, first] : by_N) {
-        const auto second = by_N.find(2 * n1), third = by_N.find(4 * n1);
-        if (second == by_N.end() || third == by_N.end()) continue;
-        const auto& a = first.second;
-        const auto& b = second->second.second;
-        const auto& c3 = third->second.second;
-        for (const bool quadratic : {true, false}) {
-          Run x = first.first;
-          x.method = quadratic ? "sph-rx3" : "sph-rxlog";  // named by its coarse run: N, 2N and 4N
-          x.wall = first.first.wall + second->second.first.wall + third->second.first.wall;
-          x.cpu = first.first.cpu + second->second.first.cpu + third->second.first.cpu;
-          if (a.empty() || b.empty() || c3.empty()) {
-            x.status = "failed";
-            x.error = NAN;
-          } else {
-            x.error = rms_uu_error(quadratic ? richardson_extrapolate_quadratic(a, n1, b, 2 * n1, c3, 4 * n1)
-                                             : richardson_extrapolate_log(a, n1, b, 2 * n1, c3, 4 * n1),
-                                   oracle);
-          }
-          print_run(x);
-          runs.push_back(x);
-        }
-      }
   // The reference row: the spectral solver at coarser L against the L = 32 oracle.
   for (const double L : g.spectral_L) {
     Run r;
@@ -442,6 +443,10 @@ int main(int argc, char** argv) {
       else if (a == "--sph-width") g.sph_width = split(v);
       else if (a == "--sph-kernel") g.sph_kernel = split(v);
       else if (a == "--sph-richardson") g.sph_richardson = std::stod(v);
+      else if (a == "--sph-step-multiples") {
+        if (v != "on" && v != "off") throw std::invalid_argument("--sph-step-multiples must be on or off");
+        g.sph_step_multiples = v == "on";
+      }
       else if (a == "--sph-step") {
         if (v != "initial" && v != "auto") throw std::invalid_argument("--sph-step must be initial or auto");
         g.sph_step = v;

@@ -33,7 +33,7 @@ void bind_sph_options(py::module_& m) {
                            "Fig. 5 case, as `kinsph run`.");
   c.def(py::init([](long long N, double H, const std::string& width, const std::string& kernel,
                     const std::string& search, const std::string& integrator, const py::object& dt, double step_safety,
-                    double tol, long long seed, const std::string& init, const std::string& mean_field,
+                    long long step_multiple, double tol, long long seed, const std::string& init, const std::string& mean_field,
                     const std::string& pilot, double source_cap) {
           // `accuracy` (a target error that chooses N, H and dt) is added here, as one more
           // keyword, when the library offers it.
@@ -52,6 +52,9 @@ void bind_sph_options(py::module_& m) {
             o.dt = dt.cast<double>();
           }
           o.step_safety = step_safety;
+          if (step_multiple < 1 || step_multiple > (1LL << 20))
+            throw_invalid("step_multiple", step_multiple, "an integer in [1, 2^20]");
+          o.step_multiple = static_cast<std::uint32_t>(step_multiple);
           o.tol = tol;
           o.seed = to_seed(seed);
           o.init = init;
@@ -63,13 +66,16 @@ void bind_sph_options(py::module_& m) {
         }),
         py::kw_only(), py::arg("N") = 289, py::arg("H") = 0.6, py::arg("width") = "adaptive",
         py::arg("kernel") = "cusp", py::arg("search") = "cells", py::arg("integrator") = "euler",
-        py::arg("dt") = py::float_(0.03), py::arg("step_safety") = SphOptions{}.step_safety, py::arg("tol") = 1e-6,
+        py::arg("dt") = py::float_(0.03), py::arg("step_safety") = SphOptions{}.step_safety,
+        py::arg("step_multiple") = 1, py::arg("tol") = 1e-6,
         py::arg("seed") = 1, py::arg("init") = "isotropic",
         py::arg("mean_field") = "kernel", py::arg("pilot") = "previous", py::arg("source_cap") = 0.0,
         "N particles; H the mean (adaptive) or fixed kernel width in (0, pi/4]; width adaptive|fixed;\n"
         "kernel cusp|spline|wendland|wendland-c4; search cells|projection|brute; integrator euler|heun|rk4|adaptive;\n"
         "dt the step (the first trial step of adaptive), or \"auto\": step_safety (in (0, 1]) times the\n"
-        "stable-step estimate before every step, following the widths; tol the local error of adaptive; seed of the\n"
+        "stable-step estimate before every step, following the widths, each output interval in equal steps whose\n"
+        "number is a multiple of step_multiple (runs at N, 2N, 4N for kinsph.extrapolate: 1, 2, 4, so their steps\n"
+        "keep the ratio of their N); tol the local error of adaptive; seed of the\n"
         "initial particles; init isotropic|fibonacci|nematic-x|nematic-y|nematic-z; mean_field\n"
         "kernel|particles (where the Maier-Saupe S comes from); pilot previous|fixed|lagged|bingham (the adaptive\n"
         "widths' pilot density); source_cap (fixed widths, not cusp, a fixed-step integrator): merge sources\n"
@@ -80,6 +86,7 @@ void bind_sph_options(py::module_& m) {
       .def_readonly("dt", &SphOptions::dt)
       .def_readonly("auto_step", &SphOptions::auto_step)
       .def_readonly("step_safety", &SphOptions::step_safety)
+      .def_readonly("step_multiple", &SphOptions::step_multiple)
       .def_readonly("tol", &SphOptions::tol)
       .def_readonly("seed", &SphOptions::seed)
       .def_readonly("init", &SphOptions::init)

@@ -186,6 +186,21 @@ def test_dt_auto_follows_the_stable_step_as_the_widths_shrink():
         kinsph.SPH(dt="fast", **kw)
 
 
+def test_step_multiple_makes_each_intervals_step_count_a_multiple():
+    # dt="auto" cuts each output interval into equal steps; with step_multiple m their number is
+    # the fewest multiple of m within the limit (tests/test_step_plan.cpp holds the counts and
+    # the extrapolation they serve). Fixed widths at rest: the limit is the same at every step.
+    kw = dict(U=0.0, flow=kinsph.Flow.rest(), N=200, H=0.3, width="fixed", kernel="wendland", init="fibonacci",
+              dt="auto", quiet=True)
+    limit = kinsph.SPH(**kw).options.step_safety * kinsph.SPH(**kw).stable_step
+    s = kinsph.SPH(step_multiple=3, **kw)
+    assert s.options.step_multiple == 3
+    s.advance_to(3.7 * limit)
+    assert s.steps == 6  # ceil(3.7 / 3) = 2 groups of 3
+    with pytest.raises(kinsph.InvalidArgument, match="step_multiple"):
+        kinsph.SPH(step_multiple=0, **kw)
+
+
 def test_source_cap_is_the_cli_option_and_refused_with_adaptive_widths():
     # The same run as `kinsph run --width fixed --source-cap 150`: in elongation the merged sums
     # give a trajectory within a per cent or two of the plain one (tests/test_source_cap.cpp holds

@@ -47,9 +47,16 @@ struct SphOptions {
   double dt = 0.03;                     // fixed step, or the first trial step of `adaptive`
   /// Step rule instead of `dt`: before every step, step_safety × SphSolver::stable_step() at the
   /// current widths and drift (so the step follows the widths as they change), and the first trial
-  /// step of `adaptive`. The last step before an advance_to target is shortened to land on it.
+  /// step of `adaptive`. The steps of an interval to an advance_to target are equal and land on it.
   bool auto_step = false;
   double step_safety = 0.8;             // in (0, 1]: 0.8 of the limit damps the particle noise (stable_step.hpp)
+  /// With auto_step, each interval to an advance_to target is cut into equal steps whose number
+  /// is the fewest multiple of step_multiple within the limit. The runs of an extrapolation at
+  /// N, 2N, 4N take 1, 2, 4: where their limits are in the ratio 1 : ½ : ¼ (fixed widths at one
+  /// neighbour count, H² ∝ 1/N, the Brownian term setting the limit) their step counts are then
+  /// exactly 2× and 4× the coarsest run's, and Euler's O(dt) error is the same series in 1/N as
+  /// the kernel's bias, which the extrapolation removes with it (docs/benchmarks.md).
+  std::uint32_t step_multiple = 1;      // in [1, 2^20]
   double tol = 1e-6;                    // local error tolerance of `adaptive` (RMS over particles)
   std::uint64_t seed = 1;
   std::string init = "isotropic";       // a name of initial_state_names (core/initial_states.hpp)

@@ -74,8 +74,9 @@ class SphSolver final : public Solver {
   void set_stage_positions(double dt, std::span<const double> weights, int save_stage = -1);
   void check_state(double dt) const;             // divergence guard; throws RuntimeFailure
   void maybe_warn_step(double dt);
-  /// The step to take after the first rate evaluation: dt_max, or with options().auto_step at
-  /// most step_safety × stable_step() at the widths and drift just evaluated.
+  /// The step to take after the first rate evaluation: dt_max, or with options().auto_step one of
+  /// the equal steps (at most step_safety × stable_step() at the widths and drift just evaluated,
+  /// a multiple of step_multiple in number) that cut dt_max, the remainder to the target.
   double choose_step(double dt_max);
   double step_fixed(double dt_max);  // returns the step taken
   void step_adaptive(double t_limit);
@@ -91,6 +92,7 @@ class SphSolver final : public Solver {
   std::uint64_t steps_ = 0;
   std::uint64_t rejected_ = 0;
   double dt_next_ = 0.0;
+  double planned_dt_ = 0.0, planned_target_ = 0.0;  // choose_step's equal steps of an interval
   bool fsal_valid_ = false;
   bool warned_step_ = false;
   Eigen::Matrix3d drift_matrix_ = Eigen::Matrix3d::Zero();
