@@ -25,7 +25,8 @@ class Solver {
   virtual double time() const = 0;
   /// Time steps taken so far (accepted steps for adaptive integrators).
   virtual std::uint64_t steps() const = 0;
-  /// Advance until time() == t_target exactly (the last step is shortened to land on it).
+  /// Advance until time() == t_target exactly (the last step is shortened to land on it, or the
+  /// interval is cut into equal steps: SPH with SphOptions::step_multiple ≥ 1).
   virtual void advance_to(double t_target) = 0;
   virtual Eigen::Matrix3d second_moment() const = 0;
   virtual FourthMoment fourth_moment() const = 0;

@@ -317,6 +317,21 @@ TEST_CASE("a checkpoint of other options or a damaged state is refused") {
   }
   SphSolver other_model({6.0, Flow::shear(1.5)}, o);
   CHECK_THROWS_AS(restore_sph_state(other_model, data), InvalidArgument);
+  // The step rule is part of the run: a checkpoint of equal steps in multiples of 2 restores only
+  // into a solver with the same multiple.
+  SphOptions multiple = o;
+  multiple.auto_step = true;
+  multiple.step_multiple = 2;
+  SphSolver with_multiple(model, multiple);
+  CheckpointData multiple_data;
+  put_sph_state(with_multiple, multiple_data);
+  SphOptions no_multiple = multiple;
+  no_multiple.step_multiple = 0;
+  SphSolver without_multiple(model, no_multiple);
+  CHECK_THROWS_WITH_AS(restore_sph_state(without_multiple, multiple_data), doctest::Contains("step-multiple=2"),
+                       InvalidArgument);
+  SphSolver same_multiple(model, multiple);
+  CHECK_NOTHROW(restore_sph_state(same_multiple, multiple_data));
 
   auto broken = data;
   broken.reals["sph.store.x"][3] = 2.0;  // off the sphere

@@ -1,6 +1,7 @@
-// The SPH driver's automatic steps (SphOptions::auto_step): each interval to an advance_to target is
-// cut into equal steps, their number the fewest multiple of step_multiple within the limit, so the
-// runs of an extrapolation keep their step counts in the ratio of their N.
+// The SPH driver's automatic steps (SphOptions::auto_step): full steps at the limit and a shortened
+// last one (step_multiple 0), or each interval to an advance_to target cut into equal steps, their
+// number the fewest multiple of step_multiple within the limit, so that the runs of an
+// extrapolation keep their step counts in the ratio of their N.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -49,8 +50,27 @@ const DoiModel rest{0.0, Flow::rest()};
 
 }  // namespace
 
-TEST_CASE("an interval is cut into the fewest equal steps within the limit, landing on its end") {
+TEST_CASE("step_multiple 0: full steps at the limit, the last one shortened to land") {
   const SphOptions o = fixed_width_options(200, 0.3);
+  REQUIRE(o.step_multiple == 0);  // the default
+  SphSolver probe(rest, o);
+  const double limit = o.step_safety * probe.stable_step();
+  SphSolver solver(rest, o);
+  solver.advance_to(3.7 * limit);
+  CHECK(solver.steps() == 4);
+  CHECK(solver.time() == 3.7 * limit);
+  SphOptions fixed = o;
+  fixed.auto_step = false;
+  fixed.dt = limit;  // three steps of dt and the remainder: the rule of a fixed step
+  SphSolver reference(rest, fixed);
+  reference.on_warning = {};
+  reference.advance_to(3.7 * limit);
+  CHECK(max_difference(positions_by_id(solver.particles()), positions_by_id(reference.particles())) == 0.0);
+}
+
+TEST_CASE("step_multiple 1: an interval in the fewest equal steps within the limit, landing on its end") {
+  SphOptions o = fixed_width_options(200, 0.3);
+  o.step_multiple = 1;
   SphSolver probe(rest, o);
   const double limit = o.step_safety * probe.stable_step();
   const double interval = 3.7 * limit;
@@ -90,7 +110,8 @@ TEST_CASE("with step_multiple m the count is the fewest multiple of m within the
 TEST_CASE("runs at N and 2N (one neighbour count) with multiples 1 and 2 take exactly 2x the steps") {
   // 2NH² = 120 neighbours: H² halves with N and the Brownian limit with it. The interval 0.1 is
   // 1.33 limits at N = 500 (0.8 × 2H²/c_K, c_K = 2.5445), so the fewest steps are 2 at N and
-  // ceil(2.65) = 3 at 2N: only the multiple keeps the ratio.
+  // ceil(2.65) = 3 at 2N: only the multiple keeps the ratio. (The default rule takes 1 + 1 and
+  // 2 + 1: full steps in the ratio, the shortened ones not.)
   const double K = 120;
   auto steps_at = [&](std::size_t N, std::uint32_t m) {
     SphOptions o = fixed_width_options(N, std::sqrt(K / (2.0 * N)));
@@ -101,6 +122,8 @@ TEST_CASE("runs at N and 2N (one neighbour count) with multiples 1 and 2 take ex
     return solver.steps();
   };
   const std::uint64_t coarse = steps_at(500, 1);
+  CHECK(steps_at(500, 0) == 5 * 2);
+  CHECK(steps_at(1000, 0) == 5 * 3);
   CHECK(coarse == 5 * 2);
   CHECK(steps_at(1000, 2) == 2 * coarse);
   CHECK(steps_at(1000, 1) == 5 * 3);
@@ -142,10 +165,8 @@ TEST_CASE("Euler's error extrapolates at second order when the step counts halve
   CHECK(e_ab / e_bc < 1.25 * 4);
 }
 
-TEST_CASE("step_multiple outside [1, 2^20] is refused by name") {
-  for (const std::uint32_t m : {0u, (1u << 20) + 1}) {
-    SphOptions o = fixed_width_options(50, 0.3);
-    o.step_multiple = m;
-    CHECK_THROWS_WITH_AS(SphSolver(rest, o), doctest::Contains("step_multiple"), InvalidArgument);
-  }
+TEST_CASE("step_multiple above 2^20 is refused by name") {
+  SphOptions o = fixed_width_options(50, 0.3);
+  o.step_multiple = (1u << 20) + 1;
+  CHECK_THROWS_WITH_AS(SphSolver(rest, o), doctest::Contains("step_multiple"), InvalidArgument);
 }

@@ -183,7 +183,7 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
 
 std::unique_ptr<Solver> make_sph_solver_at(Options o, const DoiModel& model, double N, double H, std::int64_t step_factor) {
   o.set("N", std::to_string(static_cast<long long>(N)));
-  if (step_factor != 1) o.set("step-multiple", std::to_string(step_factor * o.integer("step-multiple", 1)));
+  if (step_factor > 0) o.set("step-multiple", std::to_string(step_factor * o.integer("step-multiple", 1)));
   char h[32];
   std::snprintf(h, sizeof h, "%.17g", H);  // the width exactly, as the level's arithmetic gave it
   o.set("H", h);

@@ -22,11 +22,11 @@ std::string apply_accuracy_preset(Options& options, const std::string& method, c
                                   double& predicted);
 std::unique_ptr<Solver> make_solver(const Options& options, const DoiModel& model, const std::string& method);
 /// An SPH solver for `options` at N particles and width H (the rest as given), its warnings
-/// silenced: for the commands that run SPH at several resolutions (converge, extrapolate), with
-/// step_factor × --step-multiple as its step multiple (SphOptions::step_multiple). A bad value is
-/// a UsageError naming the option and the N.
+/// silenced: for the commands that run SPH at several resolutions (converge, extrapolate); with
+/// step_factor ≥ 1 its step multiple (SphOptions::step_multiple) is step_factor × --step-multiple
+/// (1 if not given), with 0 as given. A bad value is a UsageError naming the option and the N.
 std::unique_ptr<Solver> make_sph_solver_at(Options options, const DoiModel& model, double N, double H,
-                                           std::int64_t step_factor = 1);
+                                           std::int64_t step_factor = 0);
 /// Fill in every option of `method` that was not given (the single table of defaults), with
 /// `command`'s own where it has them (couette: the gap's case).
 void apply_defaults(Options& options, const std::string& method, const std::string& command = "run");

@@ -1,6 +1,6 @@
 # Error vs cost of every run (faint points) and each method's Pareto front (lines), log-log.
 # gnuplot -e "runs='runs_shear.csv'; front='pareto_shear.csv'; out='pareto_shear.png'; name='shear U = 4, Pe = 1'" pareto.gp
-# CSV columns: method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status,pilot,kernel,width
+# CSV columns: method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status,pilot,kernel,width,steps
 # (sph-rx: an (N, 2N) pair's Richardson extrapolation, cost both runs; sph-rx3 and sph-rxlog:
 # (N, 2N, 4N) in a/N + b/N² and in (a + b ln N)/N, cost the three; sph-all: SPH's front over all
 # its forms; spectral: N holds L)

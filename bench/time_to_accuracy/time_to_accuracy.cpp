@@ -17,7 +17,7 @@
 //          [--sph-N 300,1000] [--sph-neighbours 30,60] [--sph-dt-fraction 0.5,0.2] [--sph-tol 1e-3,1e-4]
 //          [--sph-integrators euler,heun,rk4,adaptive]
 //          [--sph-init fibonacci,isotropic] [--sph-pilot previous,lagged,bingham] [--sph-width adaptive,fixed]
-//          [--sph-kernel cusp,spline,wendland,wendland-c4] [--sph-richardson 2] [--sph-step initial|auto] [--sph-step-multiples on|off] [--bd-N 1000,10000] [--bd-dt 0.01,0.003]
+//          [--sph-kernel cusp,spline,wendland,wendland-c4] [--sph-richardson 2] [--sph-step initial|auto] [--sph-step-multiples on|off|both] [--bd-N 1000,10000] [--bd-dt 0.01,0.003]
 //          [--sph-configs wendland:fixed:lagged:100/200,wendland:adaptive:bingham (instead of the product;
 //           a width fixed+capK also merges sources above K neighbours: SphOptions::source_cap)] [--spectral-L 8,12,16] [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
 // H of an SPH run is chosen from its neighbour count: a particle sees ≈ 2 N H² real + ghost sources.
@@ -93,6 +93,10 @@ struct Run {
   double H = 0, neighbours = 0, dt = 0;
   double wall = 0, cpu = 0, error = NAN;
   std::string status = "ok";
+  // SPH with --sph-step auto: "limit" (full steps at the limit, the last before an output
+  // shortened: SphOptions::step_multiple 0, the default) or, for a pair or triple, "ratio" (equal
+  // steps with multiples 1, 2, 4: the runs' step counts in the ratio of their N).
+  std::string steps = "-";
 };
 
 void print_run(const Run& r) {
@@ -139,11 +143,11 @@ std::vector<Run> pareto_front(const std::vector<Run>& runs, const std::string& m
 void write_runs(const std::string& path, const std::vector<Run>& runs) {
   std::ofstream out(path);
   out.precision(8);
-  out << "method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status,pilot,kernel,width\n";
+  out << "method,N,H,neighbours,dt,integrator,init,wall_s,cpu_s,uu_error_rms,status,pilot,kernel,width,steps\n";
   for (const auto& r : runs)
     out << r.method << ',' << r.N << ',' << r.H << ',' << r.neighbours << ',' << r.dt << ',' << r.integrator << ','
         << r.init << ',' << r.wall << ',' << r.cpu << ',' << r.error << ',' << r.status << ',' << r.pilot << ','
-        << r.kernel << ',' << r.width << '\n';
+        << r.kernel << ',' << r.width << ',' << r.steps << '\n';
 }
 
 struct Grid {
@@ -168,11 +172,12 @@ struct Grid {
   // widths that can be far past the limit once ψ sharpens); "auto": fraction × the estimate at
   // the current widths before every step (SphOptions::auto_step).
   std::string sph_step = "initial";
-  // With "auto" steps, the fine run of a pair takes SphOptions::step_multiple = the ratio (where
-  // it is an integer) and a triple's runs 1, 2, 4, so the runs of each keep their step counts in
-  // the ratio of their N and the time error extrapolates with the bias (a triple's 4N run is then
-  // a run of its own); "off": 1 for every run (each run's fewest equal steps).
-  bool sph_step_multiples = true;
+  // With "auto" steps, "on": the runs of a pair take SphOptions::step_multiple 1 and the ratio
+  // (where it is an integer) and a triple's runs 1, 2, 4, so the runs of each keep their step
+  // counts in the ratio of their N and the time error extrapolates with the bias (runs of their
+  // own); "off": the default step rule (multiple 0) for every run, whose full steps are in that
+  // ratio; "both": every pair and triple both ways.
+  std::string sph_step_multiples = "both";
 };
 
 // The SPH (kernel, width, pilot, neighbour counts) combinations: --sph-configs if given (each
@@ -225,7 +230,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
 
   std::vector<Run> runs;
   // Every SPH run by configuration, then by (N, step multiple): a run that serves as a grid point
-  // and as a pair's fine run (N, multiple 1, when multiples are off) is made once, its timing kept.
+  // and as a pair's run (multiple 0) is made once, its timing kept.
   std::map<std::string, std::map<std::pair<double, std::uint32_t>, std::pair<Run, std::vector<Eigen::Matrix3d>>>> sph_runs;
   for (const double Nd : g.sph_N)
     for (const auto& [kernel, width, pilot, neighbour_list] : sph_configs(g))
@@ -239,7 +244,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
            std::snprintf(numbers, sizeof numbers, "%.17g:%.17g", nb, knob);
            auto& made = sph_runs[kernel + ":" + width + ":" + pilot + ":" + numbers + ":" + integrator + ":" + init];
            auto run_at = [&](double n_run, std::uint32_t m) -> const std::pair<Run, std::vector<Eigen::Matrix3d>>& {
-            if (!(g.sph_step == "auto" && g.sph_step_multiples)) m = 1;
+            if (g.sph_step != "auto") m = 1;
             if (const auto it = made.find({n_run, m}); it != made.end()) return it->second;
             Run r;
             r.method = "sph";
@@ -273,6 +278,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
               o.step_multiple = m;
               o.dt = knob * SphSolver(c.model, o).stable_step();  // the first step; recorded as t = 0's
               r.dt = o.dt;
+              r.steps = m == 0 ? "limit" : "ratio";
             } else {
               o.dt = knob * SphSolver(c.model, o).stable_step();  // probe, outside the timed region
               r.dt = o.dt;
@@ -286,47 +292,55 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
                             c.t_end, oracle);
             return made.try_emplace({n_run, m}, r, std::move(uu)).first->second;
            };
-           // The grid point itself; its pair with the run at ratio × N, whose steps are ratio × as
-           // many where the limits scale (SphOptions::step_multiple); and, where the grid also has
-           // 2N, the triple (N, 2N, 4N) with multiples 1, 2, 4 (a run at 4N of its own).
-           const auto& [coarse_run, coarse] = run_at(Nd, 1);
-           runs.push_back(coarse_run);
+           // The grid point itself (the default step rule); its pair with the run at ratio × N, at
+           // the default rule or with multiples 1 and ratio (SphOptions::step_multiple); and, where
+           // the grid also has 2N, the triple (N, 2N, 4N), at the default rule or with 1, 2, 4.
+           runs.push_back(run_at(Nd, 0).first);
            if (!(g.sph_richardson > 1)) continue;
            const double ratio = g.sph_richardson;
-           const auto ratio_multiple = static_cast<std::uint32_t>(ratio == std::floor(ratio) ? ratio : 1);
-           const auto& [fine_run, fine] = run_at(Nd * ratio, ratio_multiple);
-           Run x = fine_run;
-           x.method = "sph-rx";
-           x.N = coarse_run.N;  // the pair is named by its coarse run: N and N·ratio
-           x.H = coarse_run.H;
-           x.dt = coarse_run.dt;
-           x.wall = coarse_run.wall + fine_run.wall;
-           x.cpu = coarse_run.cpu + fine_run.cpu;
-           if (coarse.empty() || fine.empty()) {
-             x.status = "failed";
-             x.error = NAN;  // not the fine run's
-           } else {
-             x.error = rms_uu_error(richardson_extrapolate(coarse, Nd, fine, Nd * ratio), oracle);
-           }
-           print_run(x);
-           runs.push_back(x);
-           if (ratio != 2 || std::find(g.sph_N.begin(), g.sph_N.end(), 2 * Nd) == g.sph_N.end()) continue;
-           const auto& [finest_run, finest] = run_at(4 * Nd, 4);
-           for (const bool quadratic : {true, false}) {
-             Run y = coarse_run;
-             y.method = quadratic ? "sph-rx3" : "sph-rxlog";  // named by its coarse run: N, 2N and 4N
-             y.wall = coarse_run.wall + fine_run.wall + finest_run.wall;
-             y.cpu = coarse_run.cpu + fine_run.cpu + finest_run.cpu;
-             if (coarse.empty() || fine.empty() || finest.empty()) {
-               y.status = "failed";
-               y.error = NAN;
+           std::vector<bool> step_ratios{g.sph_step_multiples != "off"};
+           if (g.sph_step_multiples == "both" && g.sph_step == "auto") step_ratios = {false, true};
+           if (g.sph_step != "auto") step_ratios = {false};
+           for (const bool in_ratio : step_ratios) {
+             const auto multiple = [&](double k) { return static_cast<std::uint32_t>(!in_ratio ? 0 : k == std::floor(k) ? k : 1); };
+             const auto& [coarse_run, coarse] = run_at(Nd, multiple(1));
+             const auto& [fine_run, fine] = run_at(Nd * ratio, multiple(ratio));
+             Run x = fine_run;
+             x.method = "sph-rx";
+             x.N = coarse_run.N;  // the pair is named by its coarse run: N and N·ratio
+             x.H = coarse_run.H;
+             x.dt = coarse_run.dt;
+             x.wall = coarse_run.wall + fine_run.wall;
+             x.cpu = coarse_run.cpu + fine_run.cpu;
+             if (g.sph_step == "auto") x.steps = in_ratio ? "ratio" : "limit";
+             if (coarse.empty() || fine.empty()) {
+               x.status = "failed";
+               x.error = NAN;  // not the fine run's
              } else {
-               y.error = rms_uu_error(quadratic ? richardson_extrapolate_quadratic(coarse, Nd, fine, 2 * Nd, finest, 4 * Nd)
-                                                : richardson_extrapolate_log(coarse, Nd, fine, 2 * Nd, finest, 4 * Nd),
-                                      oracle);
+               x.status = "ok";
+               x.error = rms_uu_error(richardson_extrapolate(coarse, Nd, fine, Nd * ratio), oracle);
              }
-             print_run(y);
-             runs.push_back(y);
+             print_run(x);
+             runs.push_back(x);
+             if (ratio != 2 || std::find(g.sph_N.begin(), g.sph_N.end(), 2 * Nd) == g.sph_N.end()) continue;
+             const auto& [finest_run, finest] = run_at(4 * Nd, multiple(4));
+             for (const bool quadratic : {true, false}) {
+               Run y = coarse_run;
+               y.method = quadratic ? "sph-rx3" : "sph-rxlog";  // named by its coarse run: N, 2N and 4N
+               y.wall = coarse_run.wall + fine_run.wall + finest_run.wall;
+               y.cpu = coarse_run.cpu + fine_run.cpu + finest_run.cpu;
+               y.steps = x.steps;
+               if (coarse.empty() || fine.empty() || finest.empty()) {
+                 y.status = "failed";
+                 y.error = NAN;
+               } else {
+                 y.error = rms_uu_error(quadratic ? richardson_extrapolate_quadratic(coarse, Nd, fine, 2 * Nd, finest, 4 * Nd)
+                                                  : richardson_extrapolate_log(coarse, Nd, fine, 2 * Nd, finest, 4 * Nd),
+                                        oracle);
+               }
+               print_run(y);
+               runs.push_back(y);
+             }
            }
           }
   // The reference row: the spectral solver at coarser L against the L = 32 oracle.
@@ -385,10 +399,11 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
       if (best[m]) {
         std::snprintf(cell[m][0], sizeof cell[m][0], "%.3g (%.3g)", best[m]->wall, best[m]->cpu);
         if (m == 0)
-          std::snprintf(cell[m][1], sizeof cell[m][1], "%sN=%zu H=%.3g dt=%g %s, %s, %s widths, pilot %s",
+          std::snprintf(cell[m][1], sizeof cell[m][1], "%sN=%zu H=%.3g dt=%g %s, %s, %s widths, pilot %s%s",
                         sph_form(best[m]->method), best[m]->N, best[m]->H, best[m]->dt,
                         best[m]->integrator.c_str(), best[m]->kernel.c_str(), best[m]->width.c_str(),
-                        best[m]->pilot.c_str());
+                        best[m]->pilot.c_str(),
+                        best[m]->steps == "ratio" && best[m]->method != "sph" ? ", steps in ratio" : "");
         else
           std::snprintf(cell[m][1], sizeof cell[m][1], "N=%zu dt=%g", best[m]->N, best[m]->dt);
       } else {
@@ -444,8 +459,9 @@ int main(int argc, char** argv) {
       else if (a == "--sph-kernel") g.sph_kernel = split(v);
       else if (a == "--sph-richardson") g.sph_richardson = std::stod(v);
       else if (a == "--sph-step-multiples") {
-        if (v != "on" && v != "off") throw std::invalid_argument("--sph-step-multiples must be on or off");
-        g.sph_step_multiples = v == "on";
+        if (v != "on" && v != "off" && v != "both")
+          throw std::invalid_argument("--sph-step-multiples must be on, off or both");
+        g.sph_step_multiples = v;
       }
       else if (a == "--sph-step") {
         if (v != "initial" && v != "auto") throw std::invalid_argument("--sph-step must be initial or auto");

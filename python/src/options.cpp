@@ -52,8 +52,8 @@ void bind_sph_options(py::module_& m) {
             o.dt = dt.cast<double>();
           }
           o.step_safety = step_safety;
-          if (step_multiple < 1 || step_multiple > (1LL << 20))
-            throw_invalid("step_multiple", step_multiple, "an integer in [1, 2^20]");
+          if (step_multiple < 0 || step_multiple > (1LL << 20))
+            throw_invalid("step_multiple", step_multiple, "an integer in [0, 2^20]");
           o.step_multiple = static_cast<std::uint32_t>(step_multiple);
           o.tol = tol;
           o.seed = to_seed(seed);
@@ -67,15 +67,16 @@ void bind_sph_options(py::module_& m) {
         py::kw_only(), py::arg("N") = 289, py::arg("H") = 0.6, py::arg("width") = "adaptive",
         py::arg("kernel") = "cusp", py::arg("search") = "cells", py::arg("integrator") = "euler",
         py::arg("dt") = py::float_(0.03), py::arg("step_safety") = SphOptions{}.step_safety,
-        py::arg("step_multiple") = 1, py::arg("tol") = 1e-6,
+        py::arg("step_multiple") = 0, py::arg("tol") = 1e-6,
         py::arg("seed") = 1, py::arg("init") = "isotropic",
         py::arg("mean_field") = "kernel", py::arg("pilot") = "previous", py::arg("source_cap") = 0.0,
         "N particles; H the mean (adaptive) or fixed kernel width in (0, pi/4]; width adaptive|fixed;\n"
         "kernel cusp|spline|wendland|wendland-c4; search cells|projection|brute; integrator euler|heun|rk4|adaptive;\n"
         "dt the step (the first trial step of adaptive), or \"auto\": step_safety (in (0, 1]) times the\n"
-        "stable-step estimate before every step, following the widths, each output interval in equal steps whose\n"
-        "number is a multiple of step_multiple (runs at N, 2N, 4N for kinsph.extrapolate: 1, 2, 4, so their steps\n"
-        "keep the ratio of their N); tol the local error of adaptive; seed of the\n"
+        "stable-step estimate before every step, following the widths: with step_multiple 0 full steps and a\n"
+        "shortened last one before each output, with m >= 1 each output interval in equal steps, a multiple of m\n"
+        "in number (runs at N, 2N, 4N for kinsph.extrapolate: 1, 2, 4, so their steps keep the ratio of their N);\n"
+        "tol the local error of adaptive; seed of the\n"
         "initial particles; init isotropic|fibonacci|nematic-x|nematic-y|nematic-z; mean_field\n"
         "kernel|particles (where the Maier-Saupe S comes from); pilot previous|fixed|lagged|bingham (the adaptive\n"
         "widths' pilot density); source_cap (fixed widths, not cusp, a fixed-step integrator): merge sources\n"

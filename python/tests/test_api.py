@@ -187,8 +187,8 @@ def test_dt_auto_follows_the_stable_step_as_the_widths_shrink():
 
 
 def test_step_multiple_makes_each_intervals_step_count_a_multiple():
-    # dt="auto" cuts each output interval into equal steps; with step_multiple m their number is
-    # the fewest multiple of m within the limit (tests/test_step_plan.cpp holds the counts and
+    # With step_multiple m >= 1, dt="auto" cuts each output interval into equal steps whose number is
+    # the fewest multiple of m within the limit (0, the default: full steps and a shortened last one) (tests/test_step_plan.cpp holds the counts and
     # the extrapolation they serve). Fixed widths at rest: the limit is the same at every step.
     kw = dict(U=0.0, flow=kinsph.Flow.rest(), N=200, H=0.3, width="fixed", kernel="wendland", init="fibonacci",
               dt="auto", quiet=True)
@@ -198,7 +198,7 @@ def test_step_multiple_makes_each_intervals_step_count_a_multiple():
     s.advance_to(3.7 * limit)
     assert s.steps == 6  # ceil(3.7 / 3) = 2 groups of 3
     with pytest.raises(kinsph.InvalidArgument, match="step_multiple"):
-        kinsph.SPH(step_multiple=0, **kw)
+        kinsph.SPH(step_multiple=-1, **kw)
 
 
 def test_source_cap_is_the_cli_option_and_refused_with_adaptive_widths():

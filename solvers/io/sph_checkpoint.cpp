@@ -46,6 +46,7 @@ std::string sph_signature(const SphSolver& solver) {
   }
   // Last and only when set, so that checkpoints written without it keep their signature.
   if (o.source_cap > 0.0) s += ";source-cap=" + hex(o.source_cap);
+  if (o.step_multiple > 0) s += ";step-multiple=" + std::to_string(o.step_multiple);
   return s;
 }
 

@@ -21,8 +21,7 @@ void SphOptions::validate() const {
   if (!(H > 0.0 && H <= h_max)) throw_invalid("H", H, "a number in (0, pi/4 = 0.7853981633974483]");
   if (!(dt > 0.0) || !std::isfinite(dt)) throw_invalid("dt", dt, "a finite number > 0");
   if (!(step_safety > 0.0 && step_safety <= 1.0)) throw_invalid("step_safety", step_safety, "a number in (0, 1]");
-  if (step_multiple < 1 || step_multiple > (1u << 20))
-    throw_invalid("step_multiple", step_multiple, "an integer in [1, 2^20]");
+  if (step_multiple > (1u << 20)) throw_invalid("step_multiple", step_multiple, "an integer in [0, 2^20]");
   if (!(tol > 0.0) || !std::isfinite(tol)) throw_invalid("tol", tol, "a finite number > 0");
   if (!(source_cap == 0.0 || (source_cap >= 1.0 && std::isfinite(source_cap))))
     throw_invalid("source_cap", source_cap, "0 (off) or a neighbour count >= 1");

@@ -47,16 +47,18 @@ struct SphOptions {
   double dt = 0.03;                     // fixed step, or the first trial step of `adaptive`
   /// Step rule instead of `dt`: before every step, step_safety × SphSolver::stable_step() at the
   /// current widths and drift (so the step follows the widths as they change), and the first trial
-  /// step of `adaptive`. The steps of an interval to an advance_to target are equal and land on it.
+  /// step of `adaptive`. The steps land on every advance_to target (step_multiple says how).
   bool auto_step = false;
   double step_safety = 0.8;             // in (0, 1]: 0.8 of the limit damps the particle noise (stable_step.hpp)
-  /// With auto_step, each interval to an advance_to target is cut into equal steps whose number
-  /// is the fewest multiple of step_multiple within the limit. The runs of an extrapolation at
-  /// N, 2N, 4N take 1, 2, 4: where their limits are in the ratio 1 : ½ : ¼ (fixed widths at one
-  /// neighbour count, H² ∝ 1/N, the Brownian term setting the limit) their step counts are then
-  /// exactly 2× and 4× the coarsest run's, and Euler's O(dt) error is the same series in 1/N as
-  /// the kernel's bias, which the extrapolation removes with it (docs/benchmarks.md).
-  std::uint32_t step_multiple = 1;      // in [1, 2^20]
+  /// With auto_step: 0, full steps at the limit and the last one before an advance_to target
+  /// shortened to land on it; m ≥ 1, each interval to a target cut into equal steps whose number
+  /// is the fewest multiple of m within the limit. The runs of an extrapolation at N, 2N, 4N with
+  /// 1, 2, 4: where their limits are in the ratio 1 : ½ : ¼ (fixed widths at one neighbour count,
+  /// H² ∝ 1/N, the Brownian term setting the limit) their step counts are then exactly 2× and 4×
+  /// the coarsest run's, and Euler's O(dt) error is the same series in 1/N as the kernel's bias,
+  /// which the extrapolation removes with it. With 0 their full steps are in that ratio and only
+  /// the shortened ones are not: fewer steps, nearly as consistent (docs/benchmarks.md).
+  std::uint32_t step_multiple = 0;      // in [0, 2^20]
   double tol = 1e-6;                    // local error tolerance of `adaptive` (RMS over particles)
   std::uint64_t seed = 1;
   std::string init = "isotropic";       // a name of initial_state_names (core/initial_states.hpp)

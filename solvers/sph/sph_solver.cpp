@@ -375,26 +375,29 @@ void SphSolver::check_state(double dt) const {
 double SphSolver::choose_step(double dt_max) {
   double dt = dt_max;
   if (options_.auto_step) {
-    // dt_max is the remainder to the advance_to target. It is cut into equal steps, the fewest
-    // within the limit whose number is a multiple of step_multiple — not into full steps and a
-    // sliver: the equal steps are no more in number, and the runs of an extrapolation then keep
-    // their step counts in the ratio of their N (SphOptions::step_multiple). The plan is kept for
-    // the rest of the interval while it stays within the limit (which the widths and the drift
-    // move), and made again when it does not. A step within a relative 1e-9 of the limit is
-    // within it, so that a remainder equal to the limit is one step.
-    const double limited = options_.step_safety * stable_step() * (1.0 + 1e-9);
-    const double target = t_ + dt_max;
-    const double planned = planned_dt_ > 0.0 ? dt_max / planned_dt_ : 0.0;
-    const double count = std::round(planned);
-    if (count >= 1.0 && std::abs(planned - count) <= 1e-6 * count && planned_dt_ <= limited &&
-        std::abs(target - planned_target_) <= 1e-12 * std::max(1.0, std::abs(target))) {
-      dt = dt_max / count;
+    // dt_max is the remainder to the advance_to target; a step within a relative 1e-9 of the
+    // limit is within it, so that a remainder equal to the limit is one step.
+    const double limit = options_.step_safety * stable_step(), limited = limit * (1.0 + 1e-9);
+    if (options_.step_multiple == 0) {
+      if (dt_max > limited) dt = limit;
     } else {
-      const double m = static_cast<double>(options_.step_multiple);
-      dt = dt_max / (m * std::ceil(dt_max / (m * limited)));
-      planned_target_ = target;
+      // Equal steps, the fewest within the limit whose number is a multiple of step_multiple, so
+      // that the runs of an extrapolation keep their step counts in the ratio of their N. The plan
+      // is kept for the rest of the interval while it stays within the limit (which the widths
+      // and the drift move), and made again when it does not.
+      const double target = t_ + dt_max;
+      const double planned = planned_dt_ > 0.0 ? dt_max / planned_dt_ : 0.0;
+      const double count = std::round(planned);
+      if (count >= 1.0 && std::abs(planned - count) <= 1e-6 * count && planned_dt_ <= limited &&
+          std::abs(target - planned_target_) <= 1e-12 * std::max(1.0, std::abs(target))) {
+        dt = dt_max / count;
+      } else {
+        const double m = static_cast<double>(options_.step_multiple);
+        dt = dt_max / (m * std::ceil(dt_max / (m * limited)));
+        planned_target_ = target;
+      }
+      planned_dt_ = dt;
     }
-    planned_dt_ = dt;
   }
   maybe_warn_step(dt);
   return dt;
