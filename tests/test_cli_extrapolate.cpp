@@ -88,7 +88,8 @@ TEST_CASE("extrapolate: bad input names the option, the value and what is allowe
   for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
            {"--runs 4", "--runs"}, {"--runs 2 --model log", "--model"}, {"--model cubic", "--model"},
            {"--N 0", "--N"}, {"--width fixed --pilot bingham", "--pilot"},
-           {"--step-multiple -1", "--step-multiple"}}) {
+           {"--step-multiple -1", "--step-multiple"}, {"--step-multiple 1048576", "--step-multiple"},
+           {"--step-multiple 2 --dt 0.01", "--step-multiple"}}) {
     const auto r = run("extrapolate --t-end 0.1 " + args);
     INFO(args << ": " << r.err);
     CHECK(r.status == 2);

@@ -88,6 +88,12 @@ TEST_CASE("step_multiple 1: an interval in the fewest equal steps within the lim
   reference.advance_to(interval);
   REQUIRE(reference.steps() == 4);
   CHECK(max_difference(positions_by_id(solver.particles()), positions_by_id(reference.particles())) < 1e-13);
+  // The default rule's three full steps and a sliver end elsewhere: the check above can fail.
+  SphOptions full = o;
+  full.step_multiple = 0;
+  SphSolver sliver(rest, full);
+  sliver.advance_to(interval);
+  CHECK(max_difference(positions_by_id(sliver.particles()), positions_by_id(reference.particles())) > 1e-9);
 }
 
 TEST_CASE("with step_multiple m the count is the fewest multiple of m within the limit") {
@@ -163,6 +169,16 @@ TEST_CASE("Euler's error extrapolates at second order when the step counts halve
   CHECK(e_ab < e_b);
   CHECK(e_ab / e_bc > 0.75 * 4);
   CHECK(e_ab / e_bc < 1.25 * 4);
+}
+
+TEST_CASE("a remainder of a few ulps is one step, whatever the multiple") {
+  SphOptions o = fixed_width_options(50, 0.3);
+  o.step_multiple = 4;
+  SphSolver solver(rest, o);
+  solver.advance_to(1.0);
+  const std::uint64_t before = solver.steps();
+  solver.advance_to(std::nextafter(std::nextafter(1.0, 2.0), 2.0));
+  CHECK(solver.steps() == before + 1);
 }
 
 TEST_CASE("step_multiple above 2^20 is refused by name") {

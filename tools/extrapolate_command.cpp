@@ -60,6 +60,9 @@ int extrapolate_command(Options& o) {
   if (static_cast<double>(1LL << (runs - 1)) * N1 > static_cast<double>(1LL << 31))
     throw UsageError{"option --N: " + o.text("N", "") + " is too large for --runs " + std::to_string(runs) +
                      " (the finest run, 2^(runs-1) N, must be at most 2^31)"};
+  if (o.integer("step-multiple", 1) << (runs - 1) > (std::int64_t{1} << 20))
+    throw UsageError{"option --step-multiple: " + o.text("step-multiple", "") + " is too large for --runs " +
+                     std::to_string(runs) + " (the finest run takes 2^(runs-1) times it, at most 2^20)"};
   const bool quiet = o.flag("quiet");
   if (!quiet)
     std::printf("extrapolate: %d SPH runs at N = %.0f x 1, 2%s with 2NH^2 = %.4g neighbours, to t = %g, %s\n", runs, N1,

@@ -71,7 +71,7 @@ std::vector<OptionSpec> make_table() {
       {"perturb", kSpectral | kClosure, "", "a number in [-0.1, 0.1]", "degree-2 perturbation of the initial density", real_in(-0.1, 0.1, Ends::closed), all_but_converge},
       {"mean-field", kSph, "", choices(mean_field_names.allowed()), "moments of the Maier-Saupe field: kernel (Eq. 10) or particles", one_of(names_of(mean_field_names))},
       {"pilot", kSph, "", choices(pilot_names.allowed()), "pilot density of adaptive widths (--width adaptive only)", one_of(names_of(pilot_names))},
-      {"step-multiple", kSph, "", "an integer in [0, 2^20]", "with --dt auto: 0, full steps at the limit and a shortened last one before each output; m >= 1, each output interval in equal steps, a multiple of m in number (extrapolate's runs at N, 2N, 4N: 1, 2, 4 times m, default m = 1)", integer_in(0, 1 << 20)},
+      {"step-multiple", kSph, "", "an integer in [0, 2^20]", "with --dt auto: 0, full steps at the limit and a shortened last one before each output; m >= 1, each output interval in equal steps, a multiple of m in number (extrapolate's runs at N, 2N, 4N take 1, 2, 4 times m, and m = 1 if not given)", integer_in(0, 1 << 20)},
       {"source-cap", kSph, "", "0 (off) or a number in [1, 1e6]", "with --width fixed (not cusp): merge sources where a particle has 2x this many neighbours or more (peaked states)", real_in(0, 1e6, Ends::closed)},
       {"closure", kClosure, "", choices(join(closure_names(), "|")), "closure of <uuuu> in the second-moment equation", one_of(closure_names()), kMethodCommands & ~kClosureErrorCommand},
       {"accuracy", kSph | kSpectral | kBd, "", "a number in (0, 0.5] (bd: >= 1e-4; sph: >= 3e-3; isotropic start, fibonacci for sph)",

@@ -55,6 +55,10 @@ void refuse_inapplicable(const Options& o, const std::string& method) {
                        ", a fixed-step method (allowed with: --integrator adaptive)"};
     if (o.given("pilot") && o.text("width", "") == "fixed")
       throw UsageError{"option --pilot: does not apply to --width fixed, which has no pilot density (allowed with: --width adaptive)"};
+    if (o.given("step-multiple") && (o.text("dt", "auto") != "auto" || o.text("integrator", "") == "adaptive"))
+      throw UsageError{"option --step-multiple: does not apply to " +
+                       std::string(o.text("dt", "auto") != "auto" ? "a fixed --dt" : "--integrator adaptive") +
+                       ", whose steps are not the stable-step rule's (allowed with: --dt auto and a fixed-step integrator)"};
     if (o.given("source-cap") && o.text("width", "") == "adaptive")
       throw UsageError{"option --source-cap: does not apply to --width adaptive, whose widths already follow the density (allowed with: --width fixed)"};
   }

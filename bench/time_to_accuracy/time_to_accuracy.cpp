@@ -244,7 +244,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
            std::snprintf(numbers, sizeof numbers, "%.17g:%.17g", nb, knob);
            auto& made = sph_runs[kernel + ":" + width + ":" + pilot + ":" + numbers + ":" + integrator + ":" + init];
            auto run_at = [&](double n_run, std::uint32_t m) -> const std::pair<Run, std::vector<Eigen::Matrix3d>>& {
-            if (g.sph_step != "auto") m = 1;
+            if (g.sph_step != "auto" || integrator == "adaptive") m = 0;  // no step rule to choose
             if (const auto it = made.find({n_run, m}); it != made.end()) return it->second;
             Run r;
             r.method = "sph";
@@ -278,7 +278,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
               o.step_multiple = m;
               o.dt = knob * SphSolver(c.model, o).stable_step();  // the first step; recorded as t = 0's
               r.dt = o.dt;
-              r.steps = m == 0 ? "limit" : "ratio";
+              r.steps = m == 0 ? "limit" : "ratio";  // the rule of a fixed-step integrator
             } else {
               o.dt = knob * SphSolver(c.model, o).stable_step();  // probe, outside the timed region
               r.dt = o.dt;
@@ -300,7 +300,8 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
            const double ratio = g.sph_richardson;
            std::vector<bool> step_ratios{g.sph_step_multiples != "off"};
            if (g.sph_step_multiples == "both" && g.sph_step == "auto") step_ratios = {false, true};
-           if (g.sph_step != "auto") step_ratios = {false};
+           // The ratio needs auto steps of a fixed-step integrator and a whole ratio of N.
+           if (g.sph_step != "auto" || integrator == "adaptive" || ratio != std::floor(ratio)) step_ratios = {false};
            for (const bool in_ratio : step_ratios) {
              const auto multiple = [&](double k) { return static_cast<std::uint32_t>(!in_ratio ? 0 : k == std::floor(k) ? k : 1); };
              const auto& [coarse_run, coarse] = run_at(Nd, multiple(1));
@@ -312,7 +313,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
              x.dt = coarse_run.dt;
              x.wall = coarse_run.wall + fine_run.wall;
              x.cpu = coarse_run.cpu + fine_run.cpu;
-             if (g.sph_step == "auto") x.steps = in_ratio ? "ratio" : "limit";
+             if (g.sph_step == "auto" && integrator != "adaptive") x.steps = in_ratio ? "ratio" : "limit";
              if (coarse.empty() || fine.empty()) {
                x.status = "failed";
                x.error = NAN;  // not the fine run's

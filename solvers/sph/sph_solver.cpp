@@ -388,8 +388,10 @@ double SphSolver::choose_step(double dt_max) {
       const double target = t_ + dt_max;
       const double planned = planned_dt_ > 0.0 ? dt_max / planned_dt_ : 0.0;
       const double count = std::round(planned);
-      if (count >= 1.0 && std::abs(planned - count) <= 1e-6 * count && planned_dt_ <= limited &&
-          std::abs(target - planned_target_) <= 1e-12 * std::max(1.0, std::abs(target))) {
+      if (dt_max <= 1e-12 * std::max(1.0, std::abs(t_))) {
+        dt = dt_max;  // a remainder of a few ulps: one step, or t_ + dt would round back to t_
+      } else if (count >= 1.0 && std::abs(planned - count) <= 1e-6 * count && dt_max / count <= limited &&
+                 std::abs(target - planned_target_) <= 1e-12 * std::max(1.0, std::abs(target))) {
         dt = dt_max / count;
       } else {
         const double m = static_cast<double>(options_.step_multiple);
@@ -551,6 +553,7 @@ SphState SphSolver::state() const {
 
 void SphSolver::restore(const SphState& s) {
   const std::size_t n = options_.N;
+  planned_dt_ = 0.0;  // the step plan is made again at the next step, as after a checkpoint
   const ParticleStore& p = s.store;
   if (p.size() != n) throw_invalid("state.store.size()", p.size(), "the solver's N = " + std::to_string(n));
   p.for_each_array([&](const char* name, ArrayRole, const auto& array) {
