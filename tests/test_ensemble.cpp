@@ -11,8 +11,10 @@
 #include "kinsph/solvers/ensemble/solver_factories.hpp"
 #include "kinsph/core/errors.hpp"
 #include "tests/invalid_argument_support.hpp"
+#include "tests/particle_positions_support.hpp"
 
 using namespace kinsph;
+using kinsph_test::positions_by_id;
 
 namespace {
 
@@ -32,16 +34,6 @@ std::vector<DoiModel> mixed_models() {
           {4.0, Flow::rest()},
           {8.0, Flow::shear(3.0)},
           {6.0, Flow::start_up(elongation_kappa(0.5), 0.1)}};
-}
-
-std::vector<double> positions_by_id(const ParticleStore& s) {
-  std::vector<double> out(3 * s.size());
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    out[3 * s.id[k]] = s.x[k];
-    out[3 * s.id[k] + 1] = s.y[k];
-    out[3 * s.id[k] + 2] = s.z[k];
-  }
-  return out;
 }
 
 bool same_bits(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {

@@ -9,8 +9,11 @@
 #include "kinsph/solvers/sph/sph_solver.hpp"
 #include "kinsph/core/errors.hpp"
 #include "kinsph/core/exact_elongation.hpp"
+#include "tests/particle_positions_support.hpp"
 
 using namespace kinsph;
+using kinsph_test::max_difference;
+using kinsph_test::positions_by_id;
 
 namespace {
 
@@ -39,23 +42,6 @@ double mean_after(const Trajectory& tr, double t0) {
       ++n;
     }
   return s / n;
-}
-
-// Positions ordered by particle id (the search reorders slots).
-std::vector<double> positions_by_id(const ParticleStore& p) {
-  std::vector<double> out(3 * p.size());
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    out[3 * p.id[k] + 0] = p.x[k];
-    out[3 * p.id[k] + 1] = p.y[k];
-    out[3 * p.id[k] + 2] = p.z[k];
-  }
-  return out;
-}
-
-double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) m = std::max(m, std::abs(a[k] - b[k]));
-  return m;
 }
 
 SphOptions paper_options(std::size_t N, double H, double dt) {

@@ -4,46 +4,27 @@
 // extrapolation keep their step counts in the ratio of their N.
 #include <doctest/doctest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "kinsph/core/errors.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
+#include "tests/fixed_wendland_support.hpp"
+#include "tests/particle_positions_support.hpp"
 
 using namespace kinsph;
+using kinsph_test::max_difference;
+using kinsph_test::positions_by_id;
 
 namespace {
 
-// Fixed Wendland widths from the Fibonacci set: the limit is r·H²/c_K, the same at every step
-// while the drift stays below the Brownian rate (asserted where it matters).
+// Fixed Wendland widths from the Fibonacci set (kinsph_test::fixed_wendland), Euler, automatic
+// steps: at rest the limit is r·H²/c_K at every step (no drift).
 SphOptions fixed_width_options(std::size_t N, double H) {
-  SphOptions o;
-  o.N = N;
-  o.H = H;
-  o.kernel = KernelKind::wendland;
-  o.width = WidthMode::fixed;
-  o.init = "fibonacci";
+  SphOptions o = kinsph_test::fixed_wendland(N, H, IntegratorKind::euler);
   o.search = SearchKind::brute;
-  o.integrator = IntegratorKind::euler;
   o.auto_step = true;
   return o;
-}
-
-std::vector<double> positions_by_id(const ParticleStore& s) {
-  std::vector<double> out(3 * s.size());
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    out[3 * s.id[k]] = s.x[k];
-    out[3 * s.id[k] + 1] = s.y[k];
-    out[3 * s.id[k] + 2] = s.z[k];
-  }
-  return out;
-}
-
-double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
 }
 
 const DoiModel rest{0.0, Flow::rest()};
