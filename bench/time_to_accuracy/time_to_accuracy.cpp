@@ -238,13 +238,15 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
       for (const auto& integrator : g.sph_integrators)
         for (const double knob : integrator == "adaptive" ? g.sph_tol : g.sph_dt_fraction)
           for (const auto& init : g.sph_init) {
-           // One run of this configuration at n_run particles and step multiple m (1 unless
-           // --sph-step auto and --sph-step-multiples on); a run already made is reused, with its time.
+           // One run of this configuration at n_run particles and step multiple m (0, the default
+           // rule, unless the runs have a step rule to choose: auto steps of a fixed-step
+           // integrator); a run already made is reused, with its time.
+           const bool step_rule = g.sph_step == "auto" && integrator != "adaptive";
            char numbers[64];  // %.17g: every distinct neighbour count and step fraction or tolerance
            std::snprintf(numbers, sizeof numbers, "%.17g:%.17g", nb, knob);
            auto& made = sph_runs[kernel + ":" + width + ":" + pilot + ":" + numbers + ":" + integrator + ":" + init];
            auto run_at = [&](double n_run, std::uint32_t m) -> const std::pair<Run, std::vector<Eigen::Matrix3d>>& {
-            if (g.sph_step != "auto" || integrator == "adaptive") m = 0;  // no step rule to choose
+            if (!step_rule) m = 0;
             if (const auto it = made.find({n_run, m}); it != made.end()) return it->second;
             Run r;
             r.method = "sph";
@@ -298,12 +300,13 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
            runs.push_back(run_at(Nd, 0).first);
            if (!(g.sph_richardson > 1)) continue;
            const double ratio = g.sph_richardson;
-           std::vector<bool> step_ratios{g.sph_step_multiples != "off"};
-           if (g.sph_step_multiples == "both" && g.sph_step == "auto") step_ratios = {false, true};
-           // The ratio needs auto steps of a fixed-step integrator and a whole ratio of N.
-           if (g.sph_step != "auto" || integrator == "adaptive" || ratio != std::floor(ratio)) step_ratios = {false};
+           // Step counts in ratio need a step rule and a whole ratio of N.
+           const bool ratio_allowed = step_rule && ratio == std::floor(ratio);
+           std::vector<bool> step_ratios;
+           if (g.sph_step_multiples != "on" || !ratio_allowed) step_ratios.push_back(false);
+           if (g.sph_step_multiples != "off" && ratio_allowed) step_ratios.push_back(true);
            for (const bool in_ratio : step_ratios) {
-             const auto multiple = [&](double k) { return static_cast<std::uint32_t>(!in_ratio ? 0 : k == std::floor(k) ? k : 1); };
+             const auto multiple = [&](double k) { return static_cast<std::uint32_t>(in_ratio ? k : 0); };
              const auto& [coarse_run, coarse] = run_at(Nd, multiple(1));
              const auto& [fine_run, fine] = run_at(Nd * ratio, multiple(ratio));
              Run x = fine_run;
@@ -313,7 +316,7 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
              x.dt = coarse_run.dt;
              x.wall = coarse_run.wall + fine_run.wall;
              x.cpu = coarse_run.cpu + fine_run.cpu;
-             if (g.sph_step == "auto" && integrator != "adaptive") x.steps = in_ratio ? "ratio" : "limit";
+             if (step_rule) x.steps = in_ratio ? "ratio" : "limit";
              if (coarse.empty() || fine.empty()) {
                x.status = "failed";
                x.error = NAN;  // not the fine run's
