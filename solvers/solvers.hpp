@@ -25,6 +25,7 @@
 // The --accuracy preset: a method's resolution from its measured error model, and the error measure.
 #include "kinsph/solvers/accuracy/bd_error_model.hpp"
 #include "kinsph/solvers/accuracy/bd_resolution.hpp"
+#include "kinsph/solvers/accuracy/extrapolated_sph_solver.hpp"
 #include "kinsph/solvers/accuracy/resolution.hpp"
 #include "kinsph/solvers/accuracy/spectral_resolution.hpp"
 #include "kinsph/solvers/accuracy/uu_error.hpp"

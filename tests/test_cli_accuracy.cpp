@@ -92,8 +92,30 @@ TEST_CASE("compare --method sph --accuracy E runs the preset's choice and measur
   CHECK(j["uu_error_rms"].get<double>() <= 1e-2);
 }
 
+TEST_CASE("below 3e-3, compare --method sph --accuracy E runs the preset's pair and measures it within E") {
+  const kinsph::DoiModel model{4.0, kinsph::Flow::shear(1.0)};
+  const auto expected = kinsph::choose_resolution(kinsph::Method::sph, model, 0.5, 2e-3);
+  REQUIRE(expected.sph_pair);
+  check_choice_line("compare --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 2e-3",
+                    "accuracy 0.002: sph pair N = " + std::to_string(expected.sph.N) + " and " +
+                        std::to_string(2 * expected.sph.N) + ", ");
+  const auto j = summary();
+  CHECK(j["parameters"]["pair"] == "true");
+  CHECK(j["parameters"]["step-multiple"].get<double>() == 1.0);
+  CHECK(j["parameters"]["integrator"] == "euler");
+  CHECK(j["parameters"]["H"].get<double>() == doctest::Approx(expected.sph.H).epsilon(1e-12));
+  CHECK(j["uu_error_rms"].get<double>() <= 2e-3);
+  // The pair is two runs: what needs one run's particles is refused, naming the option.
+  const auto r = run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 2e-3 --quiet --vtk " + kScratch +
+                     "/vtk");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("option --vtk") != std::string::npos);
+  CHECK(r.err.find("--pair") != std::string::npos);
+  CHECK(kinsph_test::count_lines(r.err) == 1);
+}
+
 TEST_CASE("--accuracy is refused, in one line naming it, where no error model covers the run") {
-  for (const std::string args : {"--method sph --accuracy 1e-3", "--method sph --accuracy 1e-2 --init nematic-z",
+  for (const std::string args : {"--method sph --accuracy 9e-4", "--method sph --accuracy 1e-2 --init nematic-z",
                                  "--method spectral --accuracy 1e-7 --init nematic-z --U 6",
                                  "--method spectral --accuracy 2", "--method closure --accuracy 1e-2"}) {
     const auto r = run("run --t-end 0.1 --quiet " + args);

@@ -8,10 +8,12 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "kinsph/core/errors.hpp"
 #include "kinsph/core/flow.hpp"
+#include "kinsph/solvers/accuracy/extrapolated_sph_solver.hpp"
 #include "kinsph/solvers/accuracy/resolution.hpp"
 #include "kinsph/solvers/accuracy/sph_resolution.hpp"
 #include "kinsph/solvers/accuracy/uu_error.hpp"
@@ -35,13 +37,28 @@ TEST_CASE("the preset's configuration keeps K = 2NH² = 100 neighbours, widths c
   CHECK(sph_preset_options(50).H == doctest::Approx(std::numbers::pi / 4));  // sqrt(100/100) = 1 > π/4
 }
 
+TEST_CASE("the pair preset's configuration keeps K = 2NH² = 200 neighbours and equal steps") {
+  for (const std::size_t N : {250u, 1000u, 4000u}) {
+    const SphOptions o = sph_pair_preset_options(N);
+    CHECK(2.0 * static_cast<double>(N) * o.H * o.H == doctest::Approx(sph_pair_neighbours).epsilon(1e-12));
+    CHECK(o.kernel == KernelKind::wendland);
+    CHECK(o.width == WidthMode::adaptive);
+    CHECK(o.pilot == PilotWidths::bingham);
+    CHECK(o.integrator == IntegratorKind::euler);  // its O(dt) term is one the pair cancels
+    CHECK(o.auto_step);
+    CHECK(o.step_multiple == 1);
+    CHECK(o.init == "fibonacci");
+    CHECK_NOTHROW(o.validate());
+  }
+}
+
 TEST_CASE("targets and times outside the model's range are refused with the parameter and the range") {
   const DoiModel model{4.0, Flow::shear(1.0)};
-  for (const double bad : {0.0, -1e-2, 1e-3, 2.9e-3, 0.6, std::nan("")}) {
+  for (const double bad : {0.0, -1e-2, 9.9e-4, 0.6, std::nan("")}) {
     CAPTURE(bad);
     CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, model, 1.0, bad), doctest::Contains("target_rms_error"),
                          InvalidArgument);
-    CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, model, 1.0, bad), doctest::Contains("[3e-3, 0.5]"),
+    CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, model, 1.0, bad), doctest::Contains("[1e-3, 0.5]"),
                          InvalidArgument);
   }
   for (const double bad : {0.0, -1.0, 2000.0})
@@ -82,4 +99,38 @@ TEST_CASE("the SPH preset's N meets 1e-2 and 5e-3 on held-out flows") {
       CHECK(error <= target);
     }
   }
+}
+
+TEST_CASE("below 3e-3 the preset runs a pair, and its N meets 2e-3 and 1e-3 on held-out flows") {
+  // The held-out flows of the single-run test above, t ≤ 2; the strong mixed κ is refused at 1e-3
+  // (its pilot to the pair (2000, 4000) still has an error of 1e-2 and asks for N ≈ 10⁵), which
+  // the refusal names. The pair runs as ExtrapolatedSphSolver, as `kinsph run --accuracy` runs it.
+  struct HeldOut {
+    const char* name;
+    DoiModel model;
+    std::vector<double> targets;
+  };
+  for (const HeldOut& f : {HeldOut{"shear U=2 Pe=2", {2.0, Flow::shear(2.0)}, {2e-3, 1e-3}},
+                           HeldOut{"planar U=5 Pe=2", {5.0, Flow::planar_elongation(2.0)}, {1e-3}}}) {
+    const double t_end = 2;
+    SpectralSolver oracle_solver(f.model, SpectralOptions{32, 1e-10, "isotropic", 0.0});
+    const auto oracle = sample_second_moments(oracle_solver, t_end);
+    for (const double target : f.targets) {
+      const Resolution r = choose_resolution(Method::sph, f.model, t_end, target);
+      const std::string name = f.name;
+      CAPTURE(name);
+      CAPTURE(target);
+      REQUIRE(r.sph_pair);
+      CHECK(r.predicted_rms_error <= target / sph_safety * (1 + 1e-12));
+      ExtrapolatedSphSolver pair(f.model, r.sph);
+      pair.set_on_warning({});
+      const double error = rms_uu_error(sample_second_moments(pair, t_end), oracle);
+      std::printf("%s: %s -> measured %.3g\n", f.name, r.description.c_str(), error);
+      CHECK(error <= target);
+    }
+  }
+  Eigen::Matrix3d strong;
+  strong << -4, 6, 0, -3, -2, 8, 0, -9, 6;
+  CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, {5.0, Flow(strong)}, 2.0, 1e-3),
+                       doctest::Contains("reaches with N <= 4000"), InvalidArgument);
 }

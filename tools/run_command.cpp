@@ -10,6 +10,7 @@
 
 #include "kinsph/core/errors.hpp"
 #include "kinsph/core/exact_elongation.hpp"
+#include "kinsph/solvers/accuracy/extrapolated_sph_solver.hpp"
 #include "kinsph/solvers/io/output_clock.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
 #include "tools/commands.hpp"
@@ -68,6 +69,12 @@ int run_command(Options& o) {
     if (!quiet) std::printf("%s\n", choice.c_str());
     summary.extra["accuracy_predicted_rms_error"] = predicted;
   }
+  if (o.flag("pair"))
+    for (const char* one_run : {"vtk", "checkpoint", "restart"})
+      if (o.given(one_run))
+        throw UsageError{std::string("option --") + one_run + ": works on one SPH run's particles, and --pair" +
+                         (o.given("accuracy") ? " (the --accuracy preset's choice below 3e-3)" : "") +
+                         " runs two (allowed without --pair)"};
   summary.parameters = resolved_parameters(o);
   std::unique_ptr<Solver> solver;
   try {
@@ -118,8 +125,9 @@ int run_command(Options& o) {
     bar = std::make_unique<ProgressBar>(solver->time(), t_end);
     observers.add(bar.get());
     // A warning goes above the bar, on a line of its own.
-    if (auto* sph = dynamic_cast<SphSolver*>(solver.get()))
-      sph->on_warning = [b = bar.get()](const std::string& message) { b->warn(message); };
+    const auto warn = [b = bar.get()](const std::string& message) { b->warn(message); };
+    if (auto* sph = dynamic_cast<SphSolver*>(solver.get())) sph->on_warning = warn;
+    if (auto* pair = dynamic_cast<ExtrapolatedSphSolver*>(solver.get())) pair->set_on_warning(warn);
   }
 
   const auto start = std::chrono::steady_clock::now();
@@ -149,6 +157,7 @@ int run_command(Options& o) {
     }
   }
   if (auto* sph = dynamic_cast<SphSolver*>(solver.get()); sph && bar) sph->on_warning = {};
+  if (auto* pair = dynamic_cast<ExtrapolatedSphSolver*>(solver.get()); pair && bar) pair->set_on_warning({});
   bar.reset();
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.uu_final = solver->second_moment();
@@ -169,7 +178,8 @@ int run_command(Options& o) {
   }
   if (!quiet) {
     std::printf("%s  ", method.c_str());
-    if (summary.N) std::printf("N=%zu  ", *summary.N);
+    if (summary.N && o.flag("pair")) std::printf("pair N=%zu and %zu  ", *summary.N, 2 * *summary.N);
+    else if (summary.N) std::printf("N=%zu  ", *summary.N);
     std::printf("t=%g  steps=%llu  wall=%.3fs\n", *summary.t_final, static_cast<unsigned long long>(*summary.steps),
                 *summary.wall_seconds);
     if (elongation)

@@ -6,6 +6,7 @@
 #include "kinsph/solvers/closure/closure_solver.hpp"
 #include "kinsph/core/errors.hpp"
 #include "kinsph/core/initial_states.hpp"
+#include "kinsph/solvers/accuracy/extrapolated_sph_solver.hpp"
 #include "kinsph/solvers/accuracy/resolution.hpp"
 #include "kinsph/solvers/accuracy/sph_resolution.hpp"
 #include "kinsph/solvers/bd/brownian_solver.hpp"
@@ -88,8 +89,13 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
     choose("dt", text_of(r.bd.dt));
   } else if (method == "sph") {
     choose("N", std::to_string(r.sph.N));
+    if (r.sph_pair) {
+      choose("pair", "true");
+      choose("step-multiple", std::to_string(r.sph.step_multiple));
+    }
     // The width keeps the preset's neighbour count at the N that runs, the user's or the preset's.
-    choose("H", text_of(sph_preset_options(static_cast<std::size_t>(o.integer("N", 0))).H));
+    const auto N = static_cast<std::size_t>(o.integer("N", 0));
+    choose("H", text_of(r.sph_pair ? sph_pair_preset_options(N).H : sph_preset_options(N).H));
     choose("kernel", to_string(r.sph.kernel));
     choose("width", to_string(r.sph.width));
     if (o.text("width", "") == "adaptive") choose("pilot", to_string(r.sph.pilot));
@@ -153,6 +159,7 @@ std::unique_ptr<Solver> make_solver(const Options& o, const DoiModel& model, con
     s.step_multiple = static_cast<std::uint32_t>(o.integer("step-multiple", s.step_multiple));
     s.seed = static_cast<std::uint64_t>(o.integer("seed", static_cast<std::int64_t>(s.seed)));
     s.init = init;
+    if (o.flag("pair")) return std::make_unique<ExtrapolatedSphSolver>(model, s);
     return std::make_unique<SphSolver>(model, s);
   }
   if (method == "spectral") {

@@ -5,11 +5,15 @@
 //       preset's estimate of that run's error as if it were the finest pilot run (the last
 //       difference's rate, the clamped smallest rate p so far, e = d·2^(−p)/(1 − 2^(−p))) and
 //       the ratios of e and of e + sph_floor to the true error;
+//   fit_sph_error_model pairs N_max CASE...   the pair preset's pilot: runs N = 250, 500, … ≤ N_max
+//       (step multiples 1, 2, 4, …), the pairs of consecutive runs, each pair's true error, the
+//       difference D_k to the next pair and the estimate of a pair's error from the difference
+//       before it with the rate clamped to at most 1, 1.5 and 2;
 //   fit_sph_error_model check E CASE...       the preset's choice at target E, its run's true
 //       error and the wall seconds of the pilot and of the run.
 // CASEs: the time-to-accuracy grid's flows (elongation, shear, planar, mixed: the fit) and the
-// held-out ones (shear2, shear6, planar5, mixed17) and strongly ordered fast shear (shear8 to t = 2,
-// shear8-t6 to t = 6: U = 8, Pe = 21).
+// held-out ones (shear2, shear6, planar5, mixed17; mixed6, biaxial, elongation2) and strongly
+// ordered fast shear (shear8 to t = 2, shear8-t6 to t = 6: U = 8, Pe = 21).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -22,6 +26,8 @@
 
 #include "kinsph/core/errors.hpp"
 #include "kinsph/core/flow.hpp"
+#include "kinsph/solvers/accuracy/extrapolated_sph_solver.hpp"
+#include "kinsph/solvers/accuracy/richardson.hpp"
 #include "kinsph/solvers/accuracy/sph_resolution.hpp"
 #include "kinsph/solvers/accuracy/uu_error.hpp"
 #include "kinsph/solvers/spectral/spectral_solver.hpp"
@@ -40,11 +46,16 @@ std::map<std::string, Case> cases() {
   Eigen::Matrix3d mixed, strong;
   mixed << 0.5, 1, 0, 2, -1, 0, 0, 0, 0.5;
   strong << -4, 6, 0, -3, -2, 8, 0, -9, 6;  // ‖κ‖_F ≈ 17, traceless, strain and rotation
+  Eigen::Matrix3d moderate, biaxial;
+  moderate << -2, 3, 0, -1, -1, 2, 0, -2, 3;  // ‖κ‖_F ≈ 5.7 (test_accuracy_preset's held-out mixed κ)
+  biaxial << 1.5, 0, 0, 0, 1.5, 0, 0, 0, -3;
   return {{"elongation", {{7.5, Flow::elongation(2.0)}, 6.0}}, {"shear", {{4.0, Flow::shear(1.0)}, 10.0}},
           {"planar", {{6.0, Flow::planar_elongation(3.0)}, 6.0}}, {"mixed", {{3.0, Flow(mixed)}, 6.0}},
           {"shear2", {{2.0, Flow::shear(2.0)}, 4.0}},          {"shear6", {{6.0, Flow::shear(3.0)}, 4.0}},
           {"planar5", {{5.0, Flow::planar_elongation(2.0)}, 4.0}}, {"mixed17", {{5.0, Flow(strong)}, 2.0}},
-          {"shear8", {{8.0, Flow::shear(21.0)}, 2.0}}, {"shear8-t6", {{8.0, Flow::shear(21.0)}, 6.0}}};
+          {"shear8", {{8.0, Flow::shear(21.0)}, 2.0}}, {"shear8-t6", {{8.0, Flow::shear(21.0)}, 6.0}},
+          {"mixed6", {{3.0, Flow(moderate)}, 4.0}}, {"biaxial", {{3.0, Flow(biaxial)}, 6.0}},
+          {"elongation2", {{2.0, Flow::elongation(6.0)}, 3.0}}};
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -101,14 +112,71 @@ void levels(const std::string& name, const Case& c, std::size_t N_max) {
   }
 }
 
+// The pair preset's pilot: runs at N₀·2^k with step multiple 2^k (so consecutive runs' step
+// counts are exactly 2×), the pairs P_k = 2 X_{k+1} − X_k, their true errors, the differences
+// D_k = RMS ‖P_k − P_{k+1}‖ and the estimate of the finest pair's error from the last two.
+void pairs(const std::string& name, const Case& c, std::size_t N_max) {
+  const auto exact = oracle(c);
+  std::vector<std::vector<Eigen::Matrix3d>> runs;
+  std::vector<std::size_t> Ns;
+  std::vector<double> secs;
+  for (std::size_t N = 250, m = 1; N <= N_max; N *= 2, m *= 2) {
+    SphOptions o = sph_pair_preset_options(N);
+    o.step_multiple = static_cast<std::uint32_t>(m);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      SphSolver s(c.model, o);
+      s.on_warning = {};
+      runs.push_back(sample_second_moments(s, c.t_end));
+    } catch (const RuntimeFailure& e) {
+      std::printf("%-10s N=%-6zu failed: %s\n", name.c_str(), N, e.what());
+      if (runs.empty()) continue;
+      break;
+    }
+    secs.push_back(seconds_since(t0));
+    Ns.push_back(N);
+  }
+  std::vector<std::vector<Eigen::Matrix3d>> P;
+  for (std::size_t k = 0; k + 1 < runs.size(); ++k)
+    P.push_back(richardson_extrapolate(runs[k], static_cast<double>(Ns[k]), runs[k + 1], static_cast<double>(Ns[k + 1])));
+  std::vector<double> D;
+  for (std::size_t k = 0; k + 1 < P.size(); ++k) D.push_back(rms_uu_error(P[k], P[k + 1]));
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    const double error = rms_uu_error(P[k], exact);
+    std::printf("%-10s pair N=%-6zu %7.2fs  single=%.3e  pair error=%.3e", name.c_str(), Ns[k], secs[k] + secs[k + 1],
+                rms_uu_error(runs[k + 1], exact), error);
+    if (k < D.size()) std::printf("  D=%.3e", D[k]);
+    if (k >= 2) {
+      const double rate = std::log2(D[k - 2] / D[k - 1]);
+      for (double q : {1.0, 1.5, 2.0}) {
+        const double e = sph_finest_error(D[k - 1], std::min(q, rate));
+        std::printf("  q<=%.1f e/error=%.2f", q, e / error);
+      }
+      std::printf(" (rate %.2f)", rate);
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+}
+
 void check(const std::string& name, const Case& c, double E) {
   const auto exact = oracle(c);
   try {
     const SphChoice choice = choose_sph_resolution(c.model, c.t_end, E);
-    double s = 0;
-    const auto uu = sph_run(c, choice.options.N, s);
-    std::printf("%-10s E=%-7g N=%-6zu rate=%.2f pilot-to=%-6zu predicted=%.3e measured=%.3e pilot=%.2fs run=%.2fs %s\n",
-                name.c_str(), E, choice.options.N, choice.rate, choice.pilot_largest_N, choice.predicted_rms_error,
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<Eigen::Matrix3d> uu;
+    if (choice.pair) {
+      ExtrapolatedSphSolver solver(c.model, choice.options);
+      solver.set_on_warning({});
+      uu = sample_second_moments(solver, c.t_end);
+    } else {
+      SphSolver solver(c.model, choice.options);
+      solver.on_warning = {};
+      uu = sample_second_moments(solver, c.t_end);
+    }
+    const double s = seconds_since(t0);
+    std::printf("%-10s E=%-7g %s N=%-6zu rate=%.2f pilot-to=%-6zu predicted=%.3e measured=%.3e pilot=%.2fs run=%.2fs %s\n",
+                name.c_str(), E, choice.pair ? "pair" : "single", choice.options.N, choice.rate, choice.pilot_largest_N, choice.predicted_rms_error,
                 rms_uu_error(uu, exact), choice.pilot_seconds, s, rms_uu_error(uu, exact) <= E ? "ok" : "FAILS");
   } catch (const InvalidArgument& e) {
     std::printf("%-10s E=%-7g refused: %s\n", name.c_str(), E, e.what());
@@ -120,7 +188,7 @@ void check(const std::string& name, const Case& c, double E) {
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: fit_sph_error_model levels N_max CASE... | check E CASE...\n");
+    std::fprintf(stderr, "usage: fit_sph_error_model levels|pairs N_max CASE... | check E CASE...\n");
     return 2;
   }
   const std::string mode = argv[1];
@@ -133,6 +201,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     if (mode == "levels") levels(it->first, it->second, static_cast<std::size_t>(value));
+    else if (mode == "pairs") pairs(it->first, it->second, static_cast<std::size_t>(value));
     else check(it->first, it->second, value);
   }
 }

@@ -19,7 +19,8 @@ struct Resolution {
   Method method = Method::bd;
   BrownianOptions bd;          // set when method == bd
   SpectralOptions spectral;    // set when method == spectral
-  SphOptions sph;              // set when method == sph
+  SphOptions sph;              // set when method == sph: the run's, or with sph_pair the coarse run's
+  bool sph_pair = false;       // SPH at N and 2N extrapolated (ExtrapolatedSphSolver)
   double predicted_rms_error = 0;
   std::string description;     // one line: the choice, the target and the predicted error
 };

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kinsph/core/errors.hpp"
+#include "kinsph/solvers/accuracy/richardson.hpp"
 #include "kinsph/solvers/accuracy/uu_error.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
 
@@ -28,24 +29,37 @@ SphOptions sph_preset_options(std::size_t N) {
   return o;
 }
 
+SphOptions sph_pair_preset_options(std::size_t N) {
+  SphOptions o = sph_preset_options(N);  // its kernel, adaptive widths, Bingham pilot and start
+  o.H = std::min(std::numbers::pi / 4, std::sqrt(sph_pair_neighbours / (2.0 * static_cast<double>(N))));
+  // Euler: its O(dt) error at dt ∝ h² is a term in 1/N, which the pair cancels with the bias.
+  o.integrator = IntegratorKind::euler;
+  o.step_multiple = 1;
+  return o;
+}
+
 double sph_finest_error(double last_difference, double rate) {
   return last_difference * std::pow(2.0, -rate) / (1 - std::pow(2.0, -rate));
 }
 
-SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error) {
-  if (!(target_rms_error >= sph_min_target && target_rms_error <= 0.5))
-    throw_invalid("target_rms_error", target_rms_error,
-                  "[3e-3, 0.5] for the SPH method (below 3e-3 the error part that does not fall with N, "
-                  "up to 1e-3, takes most of the target)");
-  if (!(t_end > 0 && t_end <= 1000)) throw_invalid("t_end", t_end, "(0, 1000]");
+namespace {
+
+// What differs between the single-run preset and the pair preset: the levels' trajectories, the
+// part that does not fall with N, and the range of targets.
+struct PilotPlan {
+  double floor;
+  std::size_t max_pilot;
+  bool pair;
+};
+
+// The pilot of docs/accuracy.md on levels N₀·2^k; `level(N)` is the trajectory at level N, run
+// in increasing N. Returns the choice with the level's configuration at the chosen N.
+template <class Level>
+SphChoice choose_by_pilot(const DoiModel& model, double target_rms_error, const PilotPlan& plan, Level level) {
   const auto start = std::chrono::steady_clock::now();
   // What is left for the part that falls with N.
-  const double planned = target_rms_error / sph_safety - sph_floor;
-  const auto run = [&](std::size_t N) {
-    SphSolver solver(model, sph_preset_options(N));
-    solver.on_warning = {};
-    return sample_second_moments(solver, t_end);
-  };
+  const double planned = target_rms_error / sph_safety - plan.floor;
+  const char* what = plan.pair ? "SPH pair preset" : "SPH preset";
   // A strong flow can blow up the coarsest runs (shear U = 8, Pe = 21 at N = 250: the first step
   // moves a particle by more than π/2): the pilot then starts at the first N that runs, and the
   // choice is never below it. A failure after that is the flow's, not the resolution's.
@@ -53,50 +67,53 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
   std::size_t first = sph_pilot_start;
   for (;; first *= 2) {
     try {
-      runs.push_back(run(first));
+      runs.push_back(level(first));
       break;
     } catch (const RuntimeFailure& e) {
-      if (4 * first >= sph_max_pilot)  // three runs from the start must fit under the pilot's cap
+      if (4 * first >= plan.max_pilot)  // three levels from the start must fit under the pilot's cap
         throw_invalid("flow", model.flow.name(),
-                      "a flow the SPH preset's configuration runs at some N <= " + std::to_string(sph_max_pilot / 4) +
-                          " (" + e.what() + ")");
+                      std::string("a flow the ") + what + "'s configuration runs at some N <= " +
+                          std::to_string(plan.max_pilot / 4) + " (" + e.what() + ")");
     }
   }
   std::size_t finest = first;
   const auto refine = [&] {
     try {
-      runs.push_back(run(finest *= 2));
+      runs.push_back(level(finest *= 2));
     } catch (const RuntimeFailure& e) {
       throw_invalid("flow", model.flow.name(),
-                    "a flow the SPH preset's configuration runs at N = " + std::to_string(finest) + " (" + e.what() + ")");
+                    std::string("a flow the ") + what + "'s configuration runs at N = " + std::to_string(finest) + " (" +
+                        e.what() + ")");
     }
   };
   refine();
   refine();
   for (;;) {
-    std::vector<double> differences;  // between runs j and j + 1
+    std::vector<double> differences;  // between levels j and j + 1
     for (std::size_t j = 0; j + 1 < runs.size(); ++j) differences.push_back(rms_uu_error(runs[j], runs[j + 1]));
     double rate = 1.0;
     for (std::size_t j = 1; j < differences.size(); ++j)
       rate = std::min(rate, std::log2(differences[j - 1] / std::max(differences[j], 1e-300)));
     rate = std::max(rate, sph_min_rate);
-    // The finest run's own error: the geometric tail after the last difference.
+    // The finest level's own error: the geometric tail after the last difference.
     const double finest_error = sph_finest_error(differences.back(), rate);
     const double needed = static_cast<double>(finest) * std::pow(finest_error / planned, 1 / rate);
     const auto choice = [&](std::size_t N, double falling_part) {
       SphChoice c;
-      c.options = sph_preset_options(N);
+      c.options = plan.pair ? sph_pair_preset_options(N) : sph_preset_options(N);
+      c.pair = plan.pair;
       c.rate = rate;
-      c.predicted_rms_error = falling_part + sph_floor;
+      c.predicted_rms_error = falling_part + plan.floor;
       c.pilot_largest_N = finest;
       c.pilot_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return c;
     };
     if (finest_error <= planned) {
-      // Within the pilot no rate is assumed: run j's error is at most d_j + d_{j+1} + … + e(finest)
-      // (the triangle inequality of the RMS norm), a bound that also holds where the coarse runs
-      // converge faster than p (which extrapolating back with p would under-estimate). Between
-      // the two levels around the plan, the bound is interpolated at its own rate.
+      // Within the pilot no rate is assumed: level j's error is at most d_j + d_{j+1} + … +
+      // e(finest) (the triangle inequality of the RMS norm), a bound that also holds where the
+      // coarse levels converge faster than p (which extrapolating back with p would
+      // under-estimate). Between the two levels around the plan, the bound is interpolated at its
+      // own rate.
       std::vector<double> bound(runs.size(), finest_error);
       for (std::size_t j = runs.size() - 1; j-- > 0;) bound[j] = differences[j] + bound[j + 1];
       std::size_t j = 0;
@@ -107,18 +124,59 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
       const double N = std::min(2 * N_lo, std::ceil(N_lo * std::pow(bound[j - 1] / planned, 1 / local_rate)));
       return choice(static_cast<std::size_t>(N), bound[j - 1] * std::pow(N_lo / N, local_rate));
     }
-    // One doubling past the finest pilot run is extrapolated at p; beyond that the pilot goes on.
+    // One doubling past the finest pilot level is extrapolated at p; beyond that the pilot goes on.
     if (needed <= 2.0 * static_cast<double>(finest)) {
       const double N = std::ceil(needed);
       return choice(static_cast<std::size_t>(N), finest_error * std::pow(static_cast<double>(finest) / N, rate));
     }
-    if (2 * finest > sph_max_pilot)
+    if (2 * finest > plan.max_pilot)
       throw_invalid("target_rms_error", target_rms_error,
-                    "an error the SPH preset reaches with N <= " + std::to_string(sph_max_particles) +
+                    std::string("an error the ") + what + " reaches with N <= " + std::to_string(2 * plan.max_pilot) +
                         " on this flow (its pilot to N = " + std::to_string(finest) + " estimates N = " +
                         std::to_string(std::lround(needed)) + "; try a larger target)");
     refine();
   }
+}
+
+}  // namespace
+
+SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error) {
+  if (!(target_rms_error >= sph_pair_min_target && target_rms_error <= 0.5))
+    throw_invalid("target_rms_error", target_rms_error,
+                  "[1e-3, 0.5] for the SPH method (below 1e-3 the pairs it needs pass the largest the fit measured, "
+                  "(4000, 8000))");
+  if (!(t_end > 0 && t_end <= 1000)) throw_invalid("t_end", t_end, "(0, 1000]");
+  if (target_rms_error >= sph_min_target) {
+    return choose_by_pilot(model, target_rms_error, {sph_floor, sph_max_pilot, false}, [&](std::size_t N) {
+      SphSolver solver(model, sph_preset_options(N));
+      solver.on_warning = {};
+      return sample_second_moments(solver, t_end);
+    });
+  }
+  // The pair's levels share runs: level N is the pair (N, 2N), the next (2N, 4N). The run at
+  // N₀·2^k takes the step multiple 2^k, so consecutive runs' step counts are exactly 2× where
+  // their limits halve (SphOptions::step_multiple), as in every pair the choice then runs.
+  std::vector<Eigen::Matrix3d> previous;  // the run at the current level's N
+  std::size_t chain_start = 0;            // the N of the chain's first run (step multiple 1)
+  const auto single = [&](std::size_t N) {
+    SphOptions o = sph_pair_preset_options(N);
+    o.step_multiple = static_cast<std::uint32_t>(N / chain_start);
+    SphSolver solver(model, o);
+    solver.on_warning = {};
+    return sample_second_moments(solver, t_end);
+  };
+  return choose_by_pilot(model, target_rms_error, {sph_pair_floor, sph_pair_max_pilot, true}, [&](std::size_t N) {
+    try {
+      if (previous.empty()) chain_start = N, previous = single(N);
+      std::vector<Eigen::Matrix3d> fine = single(2 * N);
+      std::vector<Eigen::Matrix3d> pair = richardson_extrapolate(previous, static_cast<double>(N), fine, 2.0 * N);
+      previous = std::move(fine);
+      return pair;
+    } catch (const RuntimeFailure&) {
+      previous.clear();  // the pilot goes on at 2N: a new chain of runs from there
+      throw;
+    }
+  });
 }
 
 }  // namespace kinsph

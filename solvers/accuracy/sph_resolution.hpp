@@ -11,7 +11,9 @@
 // pilot; sph_floor bounds it from the fit flows. The run is planned for
 // (falling part) + sph_floor ≤ E/s, s = sph_safety: within the pilot's range from the bound
 // d_j + d_{j+1} + … + e(finest) on run j's error (no rate assumed), beyond it at p, at most one
-// doubling past the finest pilot run.
+// doubling past the finest pilot run. Below sph_min_target the same pilot and plan run on pairs
+// (N, 2N) extrapolated in 1/N (ExtrapolatedSphSolver, sph_pair_preset_options), with the pair's
+// own floor, down to sph_pair_min_target.
 #include <cstddef>
 
 #include "kinsph/solvers/solver.hpp"
@@ -42,16 +44,33 @@ double sph_finest_error(double last_difference, double rate);
 /// The preset's configuration at N particles (H = min(π/4, sqrt(K/(2N)))).
 SphOptions sph_preset_options(std::size_t N);
 
+/// The pair preset's configuration at N (the coarse run of a pair at N and 2N,
+/// ExtrapolatedSphSolver): the single preset's kernel, adaptive widths and Bingham pilot at
+/// K = 2NH² = sph_pair_neighbours, Euler with `--dt auto` in equal steps (step_multiple 1; the
+/// fine run takes 2), Fibonacci start. Fixed widths leave a part that does not fall with N of
+/// 1.4e-3 (elongation) to 3.2e-3 (planar elongation) in the pair (docs/accuracy.md).
+SphOptions sph_pair_preset_options(std::size_t N);
+inline constexpr double sph_pair_neighbours = 200;
+/// The pair preset's part that the pilot's differences do not see, largest on the fit flows:
+/// true error less estimate 8.9e-5 (shear U = 4, the pair (4000, 8000); docs/accuracy.md).
+inline constexpr double sph_pair_floor = 1e-4;
+/// Below sph_min_target the preset runs pairs, down to this target.
+inline constexpr double sph_pair_min_target = 1e-3;
+/// The pair pilot's finest level (its runs go to twice it); the chosen pair is at most twice it.
+inline constexpr std::size_t sph_pair_max_pilot = 2000;
+
 struct SphChoice {
-  SphOptions options;
+  SphOptions options;  // the run's, or with `pair` the coarse run's (ExtrapolatedSphSolver)
+  bool pair = false;   // below sph_min_target: the pair at N and 2N, extrapolated in 1/N
   double predicted_rms_error = 0;  // the falling part's bound or extrapolation + sph_floor (≤ E/s)
   double rate = 0;                 // p, clamped
   std::size_t pilot_largest_N = 0; // the finest pilot run
   double pilot_seconds = 0;
 };
 
-/// InvalidArgument("target_rms_error") unless E is finite in [sph_min_target, 0.5] and the N it
-/// needs is ≤ sph_max_particles; ("t_end") unless t_end is finite in (0, 1000]; ("flow") if the
+/// With E ≥ sph_min_target one run (`pair` false), below it a pair. InvalidArgument
+/// ("target_rms_error") unless E is finite in [sph_pair_min_target, 0.5] and the N it needs is
+/// ≤ sph_max_particles (a pair: ≤ 2·sph_pair_max_pilot); ("t_end") unless t_end is finite in (0, 1000]; ("flow") if the
 /// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot/4, or at a larger N
 /// than one that ran.
 SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error);
