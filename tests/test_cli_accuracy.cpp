@@ -5,8 +5,12 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "kinsph/core/flow.hpp"
 #include "kinsph/solvers/accuracy/resolution.hpp"
@@ -105,13 +109,36 @@ TEST_CASE("below 3e-3, compare --method sph --accuracy E runs the preset's pair 
   CHECK(j["parameters"]["integrator"] == "euler");
   CHECK(j["parameters"]["H"].get<double>() == doctest::Approx(expected.sph.H).epsilon(1e-12));
   CHECK(j["uu_error_rms"].get<double>() <= 2e-3);
-  // The pair is two runs: what needs one run's particles is refused, naming the option.
-  const auto r = run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 2e-3 --quiet --vtk " + kScratch +
-                     "/vtk");
-  CHECK(r.status == 2);
-  CHECK(r.err.find("option --vtk") != std::string::npos);
-  CHECK(r.err.find("--pair") != std::string::npos);
-  CHECK(kinsph_test::count_lines(r.err) == 1);
+  CHECK(j["N_fine"].get<double>() == 2.0 * static_cast<double>(expected.sph.N));
+}
+
+TEST_CASE("what a pair cannot do is refused before anything runs, naming the option") {
+  // --vtk and --checkpoint need one run's particles, a sampled start gives both runs the same
+  // first N samples, and a given --pair that is not the preset's choice would run under another
+  // run's error model. The pilot takes seconds at t = 10; these answer at once.
+  const std::string base = "run --method sph --flow shear --U 4 --Pe 1 --t-end 10 --quiet ";
+  std::filesystem::create_directories(kScratch);
+  std::ofstream(kScratch + "/no_pair.toml") << "pair = false\n";  // a flag is false only in a config file
+  for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
+           {"--accuracy 2e-3 --vtk " + kScratch + "/vtk", "--vtk"},
+           {"--accuracy 2e-3 --checkpoint " + kScratch + "/c.ckpt", "--checkpoint"},
+           {"--pair --checkpoint " + kScratch + "/c.ckpt", "--checkpoint"},
+           {"--pair --init isotropic", "--init"},
+           {"--accuracy 1e-3 --init nematic-z", "--init"},
+           {"--accuracy 2e-3 --config " + kScratch + "/no_pair.toml", "--pair"},
+           {"--accuracy 1e-2 --pair", "--pair"}}) {
+    const auto r = run(base + args);
+    INFO(args << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("option " + option) != std::string::npos);
+    CHECK(kinsph_test::count_lines(r.err) == 1);
+  }
+  // --pair alone starts from the Fibonacci set, the deterministic start.
+  REQUIRE(run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.2 --N 200 --pair --quiet --summary " + kScratch +
+              "/s.json")
+              .status == 0);
+  CHECK(summary()["parameters"]["init"] == "fibonacci");
+  CHECK(summary()["N_fine"].get<double>() == 400.0);
 }
 
 TEST_CASE("--accuracy is refused, in one line naming it, where no error model covers the run") {

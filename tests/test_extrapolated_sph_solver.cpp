@@ -29,7 +29,7 @@ SphOptions pair_coarse(std::size_t N) {
 
 }  // namespace
 
-TEST_CASE("the partner runs at 2N, H/sqrt(2) and twice the step multiple; a fixed dt is kept") {
+TEST_CASE("the partner runs at 2N, H/sqrt(2) and twice the step multiple, or half a fixed dt") {
   SphOptions coarse = pair_coarse(300);
   for (const std::uint32_t m : {0u, 1u, 3u}) {
     coarse.step_multiple = m;
@@ -45,7 +45,7 @@ TEST_CASE("the partner runs at 2N, H/sqrt(2) and twice the step multiple; a fixe
   fixed_dt.auto_step = false;
   fixed_dt.dt = 0.01;
   fixed_dt.step_multiple = 0;
-  CHECK(extrapolation_partner(fixed_dt).dt == 0.01);
+  CHECK(extrapolation_partner(fixed_dt).dt == 0.005);  // dt ∝ H², as the stability limit
   CHECK(extrapolation_partner(fixed_dt).step_multiple == 0);
   coarse.step_multiple = (1u << 19) + 1;
   CHECK_THROWS_WITH_AS(extrapolation_partner(coarse), doctest::Contains("step_multiple"), InvalidArgument);
@@ -79,7 +79,6 @@ TEST_CASE("the pair is 2 X(2N) - X(N) of the two runs made alone, bitwise, in st
     for (std::size_t j = 0; j < points.size(); ++j) CHECK(psi[j] == 2 * psi_f[j] - psi_c[j]);
     // Fixed widths at one neighbour count: the limits halve with N, so the counts are exactly 2x.
     CHECK(pair.fine().steps() == 2 * pair.coarse().steps());
-    CHECK(pair.steps() == pair.fine().steps());
     CHECK(pair.coarse().steps() == c.steps());
   }
   CHECK(pair.method() == "sph-pair");

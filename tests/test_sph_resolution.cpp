@@ -104,7 +104,8 @@ TEST_CASE("the SPH preset's N meets 1e-2 and 5e-3 on held-out flows") {
 TEST_CASE("below 3e-3 the preset runs a pair, and its N meets 2e-3 and 1e-3 on held-out flows") {
   // The held-out flows of the single-run test above, t ≤ 2; the strong mixed κ is refused at 1e-3
   // (its pilot to the pair (2000, 4000) still has an error of 1e-2 and asks for N ≈ 10⁵), which
-  // the refusal names. The pair runs as ExtrapolatedSphSolver, as `kinsph run --accuracy` runs it.
+  // the refusal names. The pair runs as ExtrapolatedSphSolver (make_solver), as `kinsph run
+  // --accuracy` runs it.
   struct HeldOut {
     const char* name;
     DoiModel model;
@@ -122,9 +123,7 @@ TEST_CASE("below 3e-3 the preset runs a pair, and its N meets 2e-3 and 1e-3 on h
       CAPTURE(target);
       REQUIRE(r.sph_pair);
       CHECK(r.predicted_rms_error <= target / sph_safety * (1 + 1e-12));
-      ExtrapolatedSphSolver pair(f.model, r.sph);
-      pair.set_on_warning({});
-      const double error = rms_uu_error(sample_second_moments(pair, t_end), oracle);
+      const double error = rms_uu_error(sample_second_moments(*make_solver(r, f.model), t_end), oracle);
       std::printf("%s: %s -> measured %.3g\n", f.name, r.description.c_str(), error);
       CHECK(error <= target);
     }
@@ -133,4 +132,17 @@ TEST_CASE("below 3e-3 the preset runs a pair, and its N meets 2e-3 and 1e-3 on h
   strong << -4, 6, 0, -3, -2, 8, 0, -9, 6;
   CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, {5.0, Flow(strong)}, 2.0, 1e-3),
                        doctest::Contains("reaches with N <= 4000"), InvalidArgument);
+}
+
+TEST_CASE("the preset's form changes at sph_min_target: a pair below it, one run from it on") {
+  const DoiModel model{2.0, Flow::shear(2.0)};
+  const Resolution below = choose_resolution(Method::sph, model, 0.5, 2.9e-3);
+  const Resolution at = choose_resolution(Method::sph, model, 0.5, sph_min_target);
+  CHECK(below.sph_pair);
+  CHECK(below.sph.integrator == IntegratorKind::euler);
+  CHECK(below.description.find("sph pair N = ") != std::string::npos);
+  CHECK_FALSE(at.sph_pair);
+  CHECK(at.sph.integrator == IntegratorKind::heun);
+  CHECK(make_solver(below, model)->method() == "sph-pair");
+  CHECK(make_solver(at, model)->method() == "sph");
 }

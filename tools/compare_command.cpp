@@ -59,6 +59,7 @@ int compare_command(Options& o) {
   const std::string method = o.choice("method", "sph", {"sph", "bd", "closure"});
   refuse_inapplicable(o, method);
   apply_defaults(o, method);
+  refuse_for_pair(o, method);
   if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1)));
   const double t_end = o.real("t-end", 10);
   const double every = o.real("every", 0.1);
@@ -146,6 +147,7 @@ int compare_command(Options& o) {
                {"S_error_final", eS.final},         {"uu_error_max", eU.max}, {"uu_error_rms", eU.rms},
                {"uu_error_final", eU.final},        {"uu_xx_error_max", eX.max}, {"from", from}};
     if (o.given("accuracy")) s.extra["accuracy_predicted_rms_error"] = predicted;
+    add_pair_extras(s, *solver);
     if (oscillates) {
       s.extra["period"] = period;
       s.extra["period_oracle"] = period_oracle;

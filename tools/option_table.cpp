@@ -75,7 +75,7 @@ std::vector<OptionSpec> make_table() {
       {"source-cap", kSph, "", "0 (off) or a number in [1, 1e6]", "with --width fixed (not cusp): merge sources where a particle has 2x this many neighbours or more (peaked states)", real_in(0, 1e6, Ends::closed)},
       {"closure", kClosure, "", choices(join(closure_names(), "|")), "closure of <uuuu> in the second-moment equation", one_of(closure_names()), kMethodCommands & ~kClosureErrorCommand},
       {"accuracy", kSph | kSpectral | kBd, "", "a number in (0, 0.5] (bd: >= 1e-4; sph: >= 1e-3; isotropic start, fibonacci for sph)",
-       "target RMS |d<uu>|_F over the run: picks N and dt (bd), L and tol (spectral) or N, H, kernel, widths and step (sph; below 3e-3 a --pair); explicit options override it", real_in(0, 0.5, Ends::open_low), kMethodCommands},
+       "target RMS |d<uu>|_F over the run: picks N and dt (bd), L and tol (spectral) or N, H, kernel, widths and step (sph; below 3e-3 an (N, 2N) pair); explicit options override it", real_in(0, 0.5, Ends::open_low), kMethodCommands},
       {"pair", kSph, "", "a flag (in a config file: true or false)", "run N and 2N (H / sqrt 2, twice the step multiple) side by side and output their extrapolation in 1/N, 2 X(2N) - X(N)", boolean(), kRunCommand | kCompareCommand, "", true},
 
       // The commands' own options.

@@ -52,6 +52,7 @@ int run_command(Options& o) {
   const auto restart = load_restart(o);  // the checkpoint's parameters become the options
   const std::string method = o.choice("method", "sph", {"sph", "spectral", "bd", "closure"});
   apply_defaults(o, method);
+  refuse_for_pair(o, method);
   if ((o.given("checkpoint") || restart) && method != "sph")
     throw UsageError{"option --checkpoint/--restart: not available for --method " + method + " (allowed: --method sph)"};
 
@@ -69,12 +70,6 @@ int run_command(Options& o) {
     if (!quiet) std::printf("%s\n", choice.c_str());
     summary.extra["accuracy_predicted_rms_error"] = predicted;
   }
-  if (o.flag("pair"))
-    for (const char* one_run : {"vtk", "checkpoint", "restart"})
-      if (o.given(one_run))
-        throw UsageError{std::string("option --") + one_run + ": works on one SPH run's particles, and --pair" +
-                         (o.given("accuracy") ? " (the --accuracy preset's choice below 3e-3)" : "") +
-                         " runs two (allowed without --pair)"};
   summary.parameters = resolved_parameters(o);
   std::unique_ptr<Solver> solver;
   try {
@@ -152,7 +147,7 @@ int run_command(Options& o) {
         os << " Writing the last good state failed: " << w.what();
       }
       summary.error += os.str();
-    } else if (!checkpoint) {
+    } else if (!checkpoint && !dynamic_cast<ExtrapolatedSphSolver*>(solver.get())) {
       summary.error += " (Give --checkpoint FILE to have the last good state written.)";
     }
   }
@@ -164,6 +159,7 @@ int run_command(Options& o) {
   summary.S_final = scalar_order_parameter(*summary.uu_final);
   summary.steps = solver->steps();
   summary.t_final = solver->time();
+  add_pair_extras(summary, *solver);
 
   const bool elongation = o.text("flow", "") == "elongation";
   double S_exact = 0;

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "kinsph/solvers/accuracy/extrapolated_sph_solver.hpp"
 #include "kinsph/solvers/stress.hpp"
 #include "kinsph/version.hpp"
 #include "tools/options.hpp"
@@ -86,6 +87,13 @@ nlohmann::ordered_json json_number(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 }  // namespace
+
+void add_pair_extras(RunSummary& summary, const Solver& solver) {
+  if (const auto* pair = dynamic_cast<const ExtrapolatedSphSolver*>(&solver)) {
+    summary.extra["N_fine"] = static_cast<double>(pair->fine().options().N);
+    summary.extra["steps_coarse"] = static_cast<double>(pair->coarse().steps());
+  }
+}
 
 void write_summary_json(const std::string& path, const RunSummary& s) {
   nlohmann::ordered_json j;

@@ -77,6 +77,9 @@ struct RunSummary {
 };
 
 /// JSON of the summary, with the kinsph version (kinsph/version.hpp).
+/// A pair run's (ExtrapolatedSphSolver) fine N and coarse steps into the summary's extras
+/// (its N and steps are the coarse N and the fine run's steps); nothing for another solver.
+void add_pair_extras(RunSummary& summary, const Solver& solver);
 void write_summary_json(const std::string& path, const RunSummary& summary);
 
 }  // namespace kinsph::cli

@@ -65,6 +65,28 @@ void refuse_inapplicable(const Options& o, const std::string& method) {
   }
 }
 
+bool runs_pair(const Options& o, const std::string& method) {
+  if (method != "sph") return false;
+  if (o.given("pair")) return o.flag("pair");
+  return o.given("accuracy") && o.real("accuracy", 1.0) < sph_min_target;
+}
+
+void refuse_for_pair(const Options& o, const std::string& method) {
+  if (!runs_pair(o, method)) return;
+  const std::string why = o.given("pair") ? "--pair" : "--pair (the --accuracy preset's choice below 3e-3)";
+  for (const char* one_run : {"vtk", "checkpoint", "restart"})
+    if (o.given(one_run))
+      throw UsageError{std::string("option --") + one_run + ": works on one SPH run's particles, and " + why +
+                       " runs two (allowed without --pair" + (o.given("pair") ? "" : ", or with --accuracy >= 3e-3") + ")"};
+  const std::string init = o.text("init", "fibonacci");
+  if (o.given("init") && init != "fibonacci")
+    throw UsageError{"option --init: value '" + init + "' is a sampled start, whose first N samples the runs of " + why +
+                     " share, so that 2 X(2N) - X(N) is the mean of the other N: sqrt(2) times the noise of the run at 2N (allowed with --pair: fibonacci)"};
+  if (o.given("step-multiple") && o.integer("step-multiple", 0) > (std::int64_t{1} << 19))
+    throw UsageError{"option --step-multiple: " + o.text("step-multiple", "") + " is too large for " + why +
+                     " (its run at 2N takes twice it, at most 2^20)"};
+}
+
 std::string apply_accuracy_preset(Options& o, const std::string& method, const DoiModel& model, double t_end,
                                   double& predicted) {
   const double target = o.real("accuracy", 0.0);
@@ -73,6 +95,12 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
   if (init != "isotropic" && !(method == "sph" && init == "fibonacci"))
     throw UsageError{"option --accuracy: the error models are measured from an isotropic start (allowed with: --init "
                      "isotropic, or fibonacci for sph)"};
+  // Known before the pilot runs: the preset's form at E (choose_sph_resolution).
+  const bool pair = target < sph_min_target;
+  if (method == "sph" && o.given("pair") && o.flag("pair") != pair)
+    throw UsageError{std::string("option --pair: ") + (pair ? "false" : "true") + " is not the --accuracy preset's choice at " +
+                     o.text("accuracy", "") + ", whose error model is measured " +
+                     (pair ? "for the pair below 3e-3" : "for one run at 3e-3 and above") + " (allowed: leave --pair out)"};
   Resolution r;
   try {
     const Method m = method == "bd" ? Method::bd : method == "sph" ? Method::sph : Method::spectral;
@@ -204,7 +232,7 @@ std::unique_ptr<Solver> make_sph_solver_at(Options o, const DoiModel& model, dou
   } catch (const InvalidArgument& e) {
     throw UsageError{"option --" + e.parameter() + ": " + e.what() + " (at N = " + o.text("N", "") + ")"};
   }
-  static_cast<SphSolver&>(*solver).on_warning = {};
+  dynamic_cast<SphSolver&>(*solver).on_warning = {};  // `pair` is not an option of the commands that call this
   return solver;
 }
 
@@ -229,7 +257,9 @@ void apply_defaults(Options& o, const std::string& method, const std::string& co
   // exactly what the solver uses. The command's own: the paper's Fig. 5 case (elongation, U 7.5,
   // Pe 2, t_end 10, every 0.1) and, for SPH, --dt auto.
   std::vector<std::pair<std::string, std::string>> d = {
-      {"method", "sph"}, {"flow", "elongation"}, {"U", "7.5"}, {"t-end", "10"}, {"every", "0.1"}, {"init", "isotropic"}};
+      {"method", "sph"}, {"flow", "elongation"}, {"U", "7.5"}, {"t-end", "10"}, {"every", "0.1"},
+      // A pair's runs from one seed share their first N samples (ExtrapolatedSphSolver).
+      {"init", method == "sph" && o.flag("pair") ? "fibonacci" : "isotropic"}};
   const std::string flow = o.text("flow", "elongation");
   if (flow == "elongation" || flow == "shear") d.push_back({"Pe", "2"});
   if (method == "sph") {

@@ -15,6 +15,12 @@ std::vector<std::string> closure_names();
 /// not use: accepted silently, it would be recorded in the summary as if it had been.
 void refuse_inapplicable(const Options& options, const std::string& method);
 DoiModel make_model(const Options& options);
+/// Whether `method` runs an SPH pair (ExtrapolatedSphSolver): --pair, or --accuracy below 3e-3
+/// without --pair (the preset's choice there).
+bool runs_pair(const Options& options, const std::string& method);
+/// UsageError, before anything runs, for what a pair cannot do: one run's particles (--vtk,
+/// --checkpoint, --restart), a sampled --init, a --step-multiple its fine run would take past 2^20.
+void refuse_for_pair(const Options& options, const std::string& method);
 /// --accuracy E: the method's resolution from its error model (kinsph::choose_resolution), written
 /// into every option of it the user did not give. Returns the one-line description of the choice
 /// and sets `predicted` to the model's RMS error.

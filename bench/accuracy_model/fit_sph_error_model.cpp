@@ -5,10 +5,10 @@
 //       preset's estimate of that run's error as if it were the finest pilot run (the last
 //       difference's rate, the clamped smallest rate p so far, e = d·2^(−p)/(1 − 2^(−p))) and
 //       the ratios of e and of e + sph_floor to the true error;
-//   fit_sph_error_model pairs N_max CASE...   the pair preset's pilot: runs N = 250, 500, … ≤ N_max
-//       (step multiples 1, 2, 4, …), the pairs of consecutive runs, each pair's true error, the
-//       difference D_k to the next pair and the estimate of a pair's error from the difference
-//       before it with the rate clamped to at most 1, 1.5 and 2;
+//   fit_sph_error_model pairs N_max CASE...   the pair preset's pilot: pairs (N, 2N) at N = 250,
+//       500, … ≤ N_max, each pair's true error, the difference D_k to the next pair and the
+//       estimate of a pair's error from the difference before it with the rate clamped to at most
+//       1, 1.5 and 2, and the true error less the estimate at 1;
 //   fit_sph_error_model check E CASE...       the preset's choice at target E, its run's true
 //       error and the wall seconds of the pilot and of the run.
 // CASEs: the time-to-accuracy grid's flows (elongation, shear, planar, mixed: the fit) and the
@@ -112,47 +112,42 @@ void levels(const std::string& name, const Case& c, std::size_t N_max) {
   }
 }
 
-// The pair preset's pilot: runs at N₀·2^k with step multiple 2^k (so consecutive runs' step
-// counts are exactly 2×), the pairs P_k = 2 X_{k+1} − X_k, their true errors, the differences
-// D_k = RMS ‖P_k − P_{k+1}‖ and the estimate of the finest pair's error from the last two.
+// The pair preset's pilot: the pairs (N, 2N) at N = 250, 500, … ≤ N_max as they run
+// (sph_pair_preset_options, ExtrapolatedSphSolver), each pair's true error, the difference D_k to
+// the next pair and the estimate of a pair's error from the difference before it with the rate
+// clamped to at most 1, 1.5 and 2.
 void pairs(const std::string& name, const Case& c, std::size_t N_max) {
   const auto exact = oracle(c);
-  std::vector<std::vector<Eigen::Matrix3d>> runs;
+  std::vector<std::vector<Eigen::Matrix3d>> P;
   std::vector<std::size_t> Ns;
   std::vector<double> secs;
-  for (std::size_t N = 250, m = 1; N <= N_max; N *= 2, m *= 2) {
-    SphOptions o = sph_pair_preset_options(N);
-    o.step_multiple = static_cast<std::uint32_t>(m);
+  for (std::size_t N = sph_pilot_start; N <= N_max; N *= 2) {
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      SphSolver s(c.model, o);
-      s.on_warning = {};
-      runs.push_back(sample_second_moments(s, c.t_end));
+      ExtrapolatedSphSolver pair(c.model, sph_pair_preset_options(N));
+      pair.set_on_warning({});
+      P.push_back(sample_second_moments(pair, c.t_end));
     } catch (const RuntimeFailure& e) {
-      std::printf("%-10s N=%-6zu failed: %s\n", name.c_str(), N, e.what());
-      if (runs.empty()) continue;
+      std::printf("%-10s pair N=%-6zu failed: %s\n", name.c_str(), N, e.what());
+      if (P.empty()) continue;
       break;
     }
     secs.push_back(seconds_since(t0));
     Ns.push_back(N);
   }
-  std::vector<std::vector<Eigen::Matrix3d>> P;
-  for (std::size_t k = 0; k + 1 < runs.size(); ++k)
-    P.push_back(richardson_extrapolate(runs[k], static_cast<double>(Ns[k]), runs[k + 1], static_cast<double>(Ns[k + 1])));
   std::vector<double> D;
   for (std::size_t k = 0; k + 1 < P.size(); ++k) D.push_back(rms_uu_error(P[k], P[k + 1]));
   for (std::size_t k = 0; k < P.size(); ++k) {
     const double error = rms_uu_error(P[k], exact);
-    std::printf("%-10s pair N=%-6zu %7.2fs  single=%.3e  pair error=%.3e", name.c_str(), Ns[k], secs[k] + secs[k + 1],
-                rms_uu_error(runs[k + 1], exact), error);
+    std::printf("%-10s pair N=%-6zu %7.2fs  pair error=%.3e", name.c_str(), Ns[k], secs[k], error);
     if (k < D.size()) std::printf("  D=%.3e", D[k]);
-    if (k >= 2) {
-      const double rate = std::log2(D[k - 2] / D[k - 1]);
+    if (k >= 1) {
+      const double rate = k >= 2 ? std::log2(D[k - 2] / D[k - 1]) : 1.0;
       for (double q : {1.0, 1.5, 2.0}) {
         const double e = sph_finest_error(D[k - 1], std::min(q, rate));
         std::printf("  q<=%.1f e/error=%.2f", q, e / error);
       }
-      std::printf(" (rate %.2f)", rate);
+      std::printf(" (rate %.2f) true-e(q<=1)=%.2e", rate, error - sph_finest_error(D[k - 1], std::min(1.0, rate)));
     }
     std::printf("\n");
     std::fflush(stdout);
@@ -164,16 +159,8 @@ void check(const std::string& name, const Case& c, double E) {
   try {
     const SphChoice choice = choose_sph_resolution(c.model, c.t_end, E);
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<Eigen::Matrix3d> uu;
-    if (choice.pair) {
-      ExtrapolatedSphSolver solver(c.model, choice.options);
-      solver.set_on_warning({});
-      uu = sample_second_moments(solver, c.t_end);
-    } else {
-      SphSolver solver(c.model, choice.options);
-      solver.on_warning = {};
-      uu = sample_second_moments(solver, c.t_end);
-    }
+    const auto solver = make_sph_solver(c.model, choice);
+    const std::vector<Eigen::Matrix3d> uu = sample_second_moments(*solver, c.t_end);
     const double s = seconds_since(t0);
     std::printf("%-10s E=%-7g %s N=%-6zu rate=%.2f pilot-to=%-6zu predicted=%.3e measured=%.3e pilot=%.2fs run=%.2fs %s\n",
                 name.c_str(), E, choice.pair ? "pair" : "single", choice.options.N, choice.rate, choice.pilot_largest_N, choice.predicted_rms_error,

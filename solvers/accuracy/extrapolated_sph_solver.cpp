@@ -1,6 +1,7 @@
 #include "kinsph/solvers/accuracy/extrapolated_sph_solver.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "kinsph/core/errors.hpp"
 
@@ -15,6 +16,8 @@ SphOptions extrapolation_partner(SphOptions o) {
     if (coarse > (1u << 19))
       throw_invalid("step_multiple", static_cast<double>(o.step_multiple), "at most 2^19 (the pair's fine run takes twice it)");
     o.step_multiple = 2 * coarse;
+  } else {
+    o.dt /= 2;  // dt ∝ H²: the fine run's stability limit is half the coarse run's
   }
   return o;
 }
@@ -32,8 +35,13 @@ ExtrapolatedSphSolver::ExtrapolatedSphSolver(const DoiModel& model, const SphOpt
     : coarse_(model, coarse_with_equal_steps(coarse)), fine_(model, extrapolation_partner(coarse)) {}
 
 void ExtrapolatedSphSolver::advance_to(double t_target) {
-  coarse_.advance_to(t_target);
-  fine_.advance_to(t_target);
+  for (SphSolver* run : {&coarse_, &fine_}) {
+    try {
+      run->advance_to(t_target);
+    } catch (const RuntimeFailure& e) {
+      throw RuntimeFailure("the pair's run at N = " + std::to_string(run->options().N) + ": " + e.what());
+    }
+  }
 }
 
 Eigen::Matrix3d ExtrapolatedSphSolver::second_moment() const {

@@ -2,11 +2,14 @@
 // SPH at N and 2N run side by side and read as one solver: every quantity is the pair's
 // Richardson extrapolation in 1/N, 2·X(2N) − X(N) (richardson.hpp at p = 1). At one neighbour
 // count (H² ∝ 1/N) the kernel's leading bias is c·H² ∝ 1/N, and with `--dt auto` in equal steps
-// whose counts are exactly 2× (SphOptions::step_multiple m and 2m) Euler's O(dt) error is the same
-// series, so the pair cancels both and leaves the next terms (H⁴, dt², and what the neighbour
-// count sets). Why a Solver: `run`, its observers, `compare` and the --accuracy preset drive it
+// (SphOptions::step_multiple m and 2m, whose counts are exactly 2× where the limits halve with N:
+// fixed widths; with adaptive widths nearly) Euler's O(dt) error is the same series, so the pair
+// cancels both and leaves the next terms (H⁴, dt², and what the neighbour count sets). Both runs
+// share the start's seed: a sampled start gives them the same first N samples, and the pair is
+// then √2 noisier at t = 0 than the fine run (the Fibonacci start has no such noise). Why a Solver: `run`, its observers, `compare` and the --accuracy preset drive it
 // like any method, and its ⟨uu⟩ trajectory is the extrapolated one.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -19,9 +22,9 @@
 namespace kinsph {
 
 /// The fine run's options: 2N particles, H/√2, and with auto_step twice the coarse run's step
-/// multiple (a coarse multiple of 0 is taken as 1: the pair needs equal steps to keep the ratio).
-/// A fixed dt is kept. InvalidArgument("step_multiple") if the fine multiple would pass 2^20,
-/// ("N") if 2N would pass 2^31.
+/// multiple (a coarse multiple of 0 is taken as 1: the pair needs equal steps to keep the ratio),
+/// else half its dt (dt ∝ H², as the stability limit). InvalidArgument("step_multiple") if the
+/// fine multiple would pass 2^20, ("N") if 2N would pass 2^31.
 SphOptions extrapolation_partner(SphOptions coarse);
 
 class ExtrapolatedSphSolver final : public Solver {
@@ -30,9 +33,11 @@ class ExtrapolatedSphSolver final : public Solver {
   ExtrapolatedSphSolver(const DoiModel& model, const SphOptions& coarse);
 
   std::string method() const override { return "sph-pair"; }
-  double time() const override { return fine_.time(); }
+  /// The time both runs have reached.
+  double time() const override { return std::min(coarse_.time(), fine_.time()); }
   /// The fine run's steps (it has twice the coarse run's with auto steps).
   std::uint64_t steps() const override { return fine_.steps(); }
+  /// Coarse run first, then the fine one; a RuntimeFailure names the run's N.
   void advance_to(double t_target) override;
   Eigen::Matrix3d second_moment() const override;
   FourthMoment fourth_moment() const override;

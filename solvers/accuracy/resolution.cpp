@@ -63,4 +63,18 @@ Resolution choose_resolution(Method method, const DoiModel& model, double t_end,
   throw_invalid("method", static_cast<int>(method), "sph, spectral or bd");
 }
 
+std::unique_ptr<Solver> make_solver(const Resolution& r, const DoiModel& model) {
+  switch (r.method) {
+    case Method::bd: return std::make_unique<BrownianSolver>(model, r.bd);
+    case Method::spectral: return std::make_unique<SpectralSolver>(model, r.spectral);
+    case Method::sph: {
+      SphChoice c;
+      c.options = r.sph;
+      c.pair = r.sph_pair;
+      return make_sph_solver(model, c);
+    }
+  }
+  throw_invalid("method", static_cast<int>(r.method), "sph, spectral or bd");
+}
+
 }  // namespace kinsph

@@ -4,6 +4,7 @@
 // isotropic start. Each method's choice is one function (bd_resolution.hpp,
 // spectral_resolution.hpp, sph_resolution.hpp); this header dispatches and describes the choice
 // in one line.
+#include <memory>
 #include <string>
 
 #include "kinsph/solvers/bd/brownian_solver.hpp"
@@ -27,5 +28,9 @@ struct Resolution {
 
 /// The method's own InvalidArgument for E and t_end.
 Resolution choose_resolution(Method method, const DoiModel& model, double t_end, double target_rms_error);
+
+/// The solver the resolution describes (for SPH below sph_min_target the pair,
+/// ExtrapolatedSphSolver: `sph` alone is its coarse run); SPH's warnings silenced.
+std::unique_ptr<Solver> make_solver(const Resolution& resolution, const DoiModel& model);
 
 }  // namespace kinsph

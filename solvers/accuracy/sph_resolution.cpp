@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "kinsph/core/errors.hpp"
-#include "kinsph/solvers/accuracy/richardson.hpp"
+#include "kinsph/solvers/accuracy/extrapolated_sph_solver.hpp"
 #include "kinsph/solvers/accuracy/uu_error.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
 
@@ -36,6 +36,17 @@ SphOptions sph_pair_preset_options(std::size_t N) {
   o.integrator = IntegratorKind::euler;
   o.step_multiple = 1;
   return o;
+}
+
+std::unique_ptr<Solver> make_sph_solver(const DoiModel& model, const SphChoice& choice) {
+  if (choice.pair) {
+    auto pair = std::make_unique<ExtrapolatedSphSolver>(model, choice.options);
+    pair->set_on_warning({});
+    return pair;
+  }
+  auto run = std::make_unique<SphSolver>(model, choice.options);
+  run->on_warning = {};
+  return run;
 }
 
 double sph_finest_error(double last_difference, double rate) {
@@ -153,29 +164,14 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
       return sample_second_moments(solver, t_end);
     });
   }
-  // The pair's levels share runs: level N is the pair (N, 2N), the next (2N, 4N). The run at
-  // N₀·2^k takes the step multiple 2^k, so consecutive runs' step counts are exactly 2× where
-  // their limits halve (SphOptions::step_multiple), as in every pair the choice then runs.
-  std::vector<Eigen::Matrix3d> previous;  // the run at the current level's N
-  std::size_t chain_start = 0;            // the N of the chain's first run (step multiple 1)
-  const auto single = [&](std::size_t N) {
-    SphOptions o = sph_pair_preset_options(N);
-    o.step_multiple = static_cast<std::uint32_t>(N / chain_start);
-    SphSolver solver(model, o);
-    solver.on_warning = {};
-    return sample_second_moments(solver, t_end);
-  };
+  // Each level is the pair that would run at its N, multiples 1 and 2 (ExtrapolatedSphSolver):
+  // a chain sharing runs (N₀·2^k at multiple 2^k) would give every pair the step counts of the
+  // coarsest run's rounding, finer than the chosen pair's where the output interval bounds the
+  // steps.
   return choose_by_pilot(model, target_rms_error, {sph_pair_floor, sph_pair_max_pilot, true}, [&](std::size_t N) {
-    try {
-      if (previous.empty()) chain_start = N, previous = single(N);
-      std::vector<Eigen::Matrix3d> fine = single(2 * N);
-      std::vector<Eigen::Matrix3d> pair = richardson_extrapolate(previous, static_cast<double>(N), fine, 2.0 * N);
-      previous = std::move(fine);
-      return pair;
-    } catch (const RuntimeFailure&) {
-      previous.clear();  // the pilot goes on at 2N: a new chain of runs from there
-      throw;
-    }
+    ExtrapolatedSphSolver pair(model, sph_pair_preset_options(N));
+    pair.set_on_warning({});
+    return sample_second_moments(pair, t_end);
   });
 }
 

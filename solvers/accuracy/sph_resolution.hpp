@@ -15,6 +15,7 @@
 // (N, 2N) extrapolated in 1/N (ExtrapolatedSphSolver, sph_pair_preset_options), with the pair's
 // own floor, down to sph_pair_min_target.
 #include <cstddef>
+#include <memory>
 
 #include "kinsph/solvers/solver.hpp"
 #include "kinsph/solvers/sph/sph_options.hpp"
@@ -52,7 +53,7 @@ SphOptions sph_preset_options(std::size_t N);
 SphOptions sph_pair_preset_options(std::size_t N);
 inline constexpr double sph_pair_neighbours = 200;
 /// The pair preset's part that the pilot's differences do not see, largest on the fit flows:
-/// true error less estimate 8.9e-5 (shear U = 4, the pair (4000, 8000); docs/accuracy.md).
+/// true error less estimate 8.3e-5 (shear U = 4, the pair (4000, 8000); docs/accuracy.md).
 inline constexpr double sph_pair_floor = 1e-4;
 /// Below sph_min_target the preset runs pairs, down to this target.
 inline constexpr double sph_pair_min_target = 1e-3;
@@ -71,8 +72,12 @@ struct SphChoice {
 /// With E ≥ sph_min_target one run (`pair` false), below it a pair. InvalidArgument
 /// ("target_rms_error") unless E is finite in [sph_pair_min_target, 0.5] and the N it needs is
 /// ≤ sph_max_particles (a pair: ≤ 2·sph_pair_max_pilot); ("t_end") unless t_end is finite in (0, 1000]; ("flow") if the
-/// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot/4, or at a larger N
-/// than one that ran.
+/// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot/4 (pairs:
+/// sph_pair_max_pilot/4), or at a larger N than one that ran.
 SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error);
+
+/// The solver the choice describes: an SphSolver, or with `pair` an ExtrapolatedSphSolver; its
+/// warnings silenced.
+std::unique_ptr<Solver> make_sph_solver(const DoiModel& model, const SphChoice& choice);
 
 }  // namespace kinsph
