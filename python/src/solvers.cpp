@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kinsph/core/errors.hpp"
+#include "kinsph/solvers/accuracy/extrapolated_sph_solver.hpp"
 #include "kinsph/solvers/bd/brownian_solver.hpp"
 #include "kinsph/solvers/spectral/spectral_solver.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
@@ -175,6 +176,36 @@ void bind_sph(py::module_& m) {
       .def_property_readonly("live_views", [](const B& b) { return b.live_views; }, "How many particle views are alive.");
 }
 
+void bind_sph_pair(py::module_& m) {
+  using B = BoundSolver<ExtrapolatedSphSolver>;
+  py::class_<B> c(m, "SPHPair",
+                  "SPHPair(*, U=7.5, flow=Flow.elongation(2.0), quiet=False, **options): SPH at N and 2N side by\n"
+                  "side (kinsph run --pair), every quantity their extrapolation in 1/N, 2 X(2N) - X(N). options are\n"
+                  "the coarse run's, as for SPH; the fine run has 2N particles, H / sqrt(2), twice the step multiple\n"
+                  "with auto_step (0 taken as 1) or half a fixed dt. Use a deterministic start (init='fibonacci'): a\n"
+                  "sampled one gives both runs the same first N samples. Warnings name the run's N.");
+  c.def(py::init([](double U, const Flow& flow, bool quiet, const py::kwargs& kw) {
+          auto* b = new B(DoiModel{U, flow}, options_from<SphOptions>(kw));
+          if (quiet) {
+            b->solver.set_on_warning({});
+          } else {
+            b->solver.set_on_warning([](const std::string& message) {
+              py::gil_scoped_acquire gil;
+              if (PyErr_WarnEx(PyExc_RuntimeWarning, message.c_str(), 1) < 0) throw py::error_already_set();
+            });
+          }
+          return b;
+        }),
+        py::kw_only(), py::arg("U") = 7.5, py::arg("flow") = Flow::elongation(2.0), py::arg("quiet") = false);
+  def_solver_methods(c);
+  c.def_property_readonly("coarse_options", [](const B& b) { return b.solver.coarse().options(); },
+                          "The SphOptions of the run at N.")
+      .def_property_readonly("fine_options", [](const B& b) { return b.solver.fine().options(); },
+                             "The SphOptions of the run at 2N.")
+      .def_property_readonly("coarse_steps", [](const B& b) { return b.solver.coarse().steps(); },
+                             "Steps of the run at N (steps is the run at 2N's).");
+}
+
 void bind_spectral(py::module_& m) {
   using B = BoundSolver<SpectralSolver>;
   py::class_<B> c(m, "Spectral",
@@ -208,6 +239,7 @@ void bind_bd(py::module_& m) {
 void bind_solvers(py::module_& m) {
   bind_run_result(m);
   bind_sph(m);
+  bind_sph_pair(m);
   bind_spectral(m);
   bind_bd(m);
 }

@@ -1,4 +1,5 @@
 """Shapes and dtypes of everything returned, the particle views, the flows and the threads."""
+import math
 import threading
 import time
 
@@ -199,6 +200,23 @@ def test_step_multiple_makes_each_intervals_step_count_a_multiple():
     assert s.steps == 6  # ceil(3.7 / 3) = 2 groups of 3
     with pytest.raises(kinsph.InvalidArgument, match="step_multiple"):
         kinsph.SPH(step_multiple=-1, **kw)
+
+
+def test_sph_pair_is_2_fine_minus_coarse_of_the_two_runs_alone():
+    # SPHPair (kinsph run --pair): the runs at N and 2N (H / sqrt 2, step multiples 1 and 2) made
+    # alone and combined in NumPy give its trajectory bit for bit; tests/test_extrapolated_sph_solver.cpp
+    # holds the order the pair gains against the oracle.
+    kw = dict(U=3.0, flow=kinsph.Flow.shear(1.0), width="fixed", kernel="wendland", init="fibonacci", dt="auto",
+              quiet=True)
+    pair = kinsph.SPHPair(N=300, H=0.5, **kw)
+    assert pair.method == "sph-pair"
+    assert pair.fine_options.N == 600 and pair.fine_options.H == 0.5 / math.sqrt(2.0)
+    assert pair.coarse_options.step_multiple == 1 and pair.fine_options.step_multiple == 2
+    uu = pair.run(0.5, every=0.1).uu
+    coarse = kinsph.SPH(N=300, H=0.5, step_multiple=1, **kw).run(0.5, every=0.1).uu
+    fine = kinsph.SPH(N=600, H=0.5 / math.sqrt(2.0), step_multiple=2, **kw).run(0.5, every=0.1).uu
+    assert np.array_equal(uu, 2 * fine - coarse)
+    assert pair.steps == 2 * pair.coarse_steps  # fixed widths: the limits halve with N
 
 
 def test_source_cap_is_the_cli_option_and_refused_with_adaptive_widths():
