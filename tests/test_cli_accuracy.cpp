@@ -110,6 +110,13 @@ TEST_CASE("below 3e-3, compare --method sph --accuracy E runs the preset's pair 
   CHECK(j["parameters"]["H"].get<double>() == doctest::Approx(expected.sph.H).epsilon(1e-12));
   CHECK(j["uu_error_rms"].get<double>() <= 2e-3);
   CHECK(j["N_fine"].get<double>() == 2.0 * static_cast<double>(expected.sph.N));
+  // An explicit --N stands, and the width follows it at the pair's neighbour count, 2NH² = 200.
+  REQUIRE(run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 2e-3 --N 300 --quiet --summary " +
+              kScratch + "/s.json")
+              .status == 0);
+  CHECK(summary()["parameters"]["N"].get<double>() == 300.0);
+  CHECK(summary()["parameters"]["H"].get<double>() == doctest::Approx(std::sqrt(200.0 / 600.0)).epsilon(1e-12));
+  CHECK(summary()["N_fine"].get<double>() == 600.0);
 }
 
 TEST_CASE("what a pair cannot do is refused before anything runs, naming the option") {
