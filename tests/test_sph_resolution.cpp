@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -145,4 +146,28 @@ TEST_CASE("the preset's form changes at sph_min_target: a pair below it, one run
   CHECK(at.sph.integrator == IntegratorKind::heun);
   CHECK(make_solver(below, model)->method() == "sph-pair");
   CHECK(make_solver(at, model)->method() == "sph");
+}
+
+TEST_CASE("the pilots tell each run as it ends, in the order they ran") {
+  const DoiModel model{2.0, Flow::shear(2.0)};
+  std::vector<std::string> lines;
+  const PilotProgress collect = [&](const std::string& line) { lines.push_back(line); };
+  const Resolution single = choose_resolution(Method::sph, model, 0.5, 1e-2, collect);
+  REQUIRE(lines.size() >= 3);  // N₀, 2N₀, 4N₀ at least
+  CHECK(lines[0].find("sph N = 250: ") == 0);
+  CHECK(lines[1].find("sph N = 500: ") == 0);
+  CHECK(single.description.find("pilot to N = " + std::to_string(250u << (lines.size() - 1))) != std::string::npos);
+  lines.clear();
+  choose_resolution(Method::sph, model, 0.5, 2e-3, collect);
+  REQUIRE(lines.size() >= 3);
+  CHECK(lines[0].find("sph pair N = 250 and 500: ") == 0);
+  lines.clear();
+  const Resolution spectral = choose_resolution(Method::spectral, model, 0.5, 1e-6, collect);
+  REQUIRE_FALSE(lines.empty());
+  CHECK(lines[0].find("spectral L = 4: ") == 0);
+  // Every degree the pilot ran, once: L and L + 4 around the choice are among them.
+  CHECK(std::any_of(lines.begin(), lines.end(), [&](const std::string& l) {
+    return l.find("spectral L = " + std::to_string(spectral.spectral.L + 4) + ":") == 0 ||
+           l.find("spectral L = " + std::to_string(spectral.spectral.L + 2) + ":") == 0;
+  }));
 }

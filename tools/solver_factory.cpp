@@ -1,5 +1,7 @@
 #include "tools/solver_factory.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <sstream>
 
@@ -104,7 +106,11 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
   Resolution r;
   try {
     const Method m = method == "bd" ? Method::bd : method == "sph" ? Method::sph : Method::spectral;
-    r = choose_resolution(m, model, t_end, target);
+    // A pilot takes seconds on strong flows: on a terminal each of its runs is shown as it ends.
+    PilotProgress progress;
+    if (!o.flag("quiet") && isatty(STDERR_FILENO))
+      progress = [](const std::string& line) { std::fprintf(stderr, "accuracy pilot: %s\n", line.c_str()); };
+    r = choose_resolution(m, model, t_end, target, progress);
   } catch (const InvalidArgument& e) {
     throw UsageError{"option --accuracy: " + std::string(e.what())};
   }

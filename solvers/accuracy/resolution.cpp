@@ -19,7 +19,8 @@ std::string format(const char* pattern, auto... values) {
 
 }  // namespace
 
-Resolution choose_resolution(Method method, const DoiModel& model, double t_end, double target_rms_error) {
+Resolution choose_resolution(Method method, const DoiModel& model, double t_end, double target_rms_error,
+                             const PilotProgress& progress) {
   Resolution r;
   r.method = method;
   switch (method) {
@@ -36,7 +37,7 @@ Resolution choose_resolution(Method method, const DoiModel& model, double t_end,
       return r;
     }
     case Method::spectral: {
-      const SpectralChoice c = choose_spectral_resolution(model, t_end, target_rms_error);
+      const SpectralChoice c = choose_spectral_resolution(model, t_end, target_rms_error, progress);
       r.spectral = c.options;
       r.predicted_rms_error = c.estimated_rms_error;
       r.description = format(
@@ -45,7 +46,7 @@ Resolution choose_resolution(Method method, const DoiModel& model, double t_end,
       return r;
     }
     case Method::sph: {
-      const SphChoice c = choose_sph_resolution(model, t_end, target_rms_error);
+      const SphChoice c = choose_sph_resolution(model, t_end, target_rms_error, progress);
       r.sph = c.options;
       r.sph_pair = c.pair;
       r.predicted_rms_error = c.predicted_rms_error;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "kinsph/solvers/accuracy/pilot_progress.hpp"
 #include "kinsph/solvers/bd/brownian_solver.hpp"
 #include "kinsph/solvers/solver.hpp"
 #include "kinsph/solvers/spectral/spectral_solver.hpp"
@@ -27,7 +28,10 @@ struct Resolution {
 };
 
 /// The method's own InvalidArgument for E and t_end.
-Resolution choose_resolution(Method method, const DoiModel& model, double t_end, double target_rms_error);
+/// `progress` hears of each pilot run of the SPH and spectral pilots as it ends (BD's is one
+/// short run).
+Resolution choose_resolution(Method method, const DoiModel& model, double t_end, double target_rms_error,
+                             const PilotProgress& progress = {});
 
 /// The solver the resolution describes (for SPH below sph_min_target the pair,
 /// ExtrapolatedSphSolver: `sph` alone is its coarse run); SPH's warnings silenced.

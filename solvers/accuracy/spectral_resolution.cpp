@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <map>
 
@@ -12,7 +13,8 @@ namespace kinsph {
 
 double spectral_tolerance_for(double target_rms_error) { return std::clamp(target_rms_error / 100, 1e-12, 1e-6); }
 
-SpectralChoice choose_spectral_resolution(const DoiModel& model, double t_end, double target_rms_error) {
+SpectralChoice choose_spectral_resolution(const DoiModel& model, double t_end, double target_rms_error,
+                                          const PilotProgress& progress) {
   constexpr double min_error = 1e-12, max_error = 0.5;
   if (!(target_rms_error >= min_error && target_rms_error <= max_error))
     throw_invalid("target_rms_error", target_rms_error, "[1e-12, 0.5] for the spectral method");
@@ -26,10 +28,17 @@ SpectralChoice choose_spectral_resolution(const DoiModel& model, double t_end, d
     auto it = runs.find(L);
     if (it == runs.end()) {
       std::vector<Eigen::Matrix3d> uu;
+      const auto t0 = std::chrono::steady_clock::now();
       try {
         SpectralSolver solver(model, SpectralOptions{L, tol, "isotropic", 0.0});
         uu = sample_second_moments(solver, t_end);
       } catch (const RuntimeFailure&) {
+      }
+      if (progress) {
+        char line[80];
+        std::snprintf(line, sizeof line, "spectral L = %d%s: %.2f s", L, uu.empty() ? " (failed)" : "",
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        progress(line);
       }
       it = runs.emplace(L, std::move(uu)).first;
     }

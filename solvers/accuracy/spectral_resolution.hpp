@@ -4,6 +4,7 @@
 // ⟨uu⟩_L and d(L) = RMS_t ‖⟨uu⟩_L − ⟨uu⟩_{L+4}‖_F estimates the error of L to a factor
 // (1 ± ρ), ρ = error(L+4)/error(L) < 1. L is the smallest even degree ≥ 4 with d(L) ≤ E/2
 // (the ½ covers ρ ≤ 1; docs/accuracy.md).
+#include "kinsph/solvers/accuracy/pilot_progress.hpp"
 #include "kinsph/solvers/solver.hpp"
 #include "kinsph/solvers/spectral/spectral_solver.hpp"
 
@@ -22,6 +23,8 @@ double spectral_tolerance_for(double target_rms_error);
 /// Runs the pilot pairs (L, L+4), L = 4, 8, 12, … over [0, t_end] from an isotropic start until
 /// d(L) ≤ E/2, then tries L − 2. InvalidArgument("target_rms_error") if E is not finite in [1e-12, 0.5] or no
 /// L ≤ 60 reaches it (the solver's degree limit is 64); ("t_end") unless t_end is in (0, 1000].
-SpectralChoice choose_spectral_resolution(const DoiModel& model, double t_end, double target_rms_error);
+/// `progress` hears of each pilot run as it ends.
+SpectralChoice choose_spectral_resolution(const DoiModel& model, double t_end, double target_rms_error,
+                                          const PilotProgress& progress = {});
 
 }  // namespace kinsph

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -66,11 +67,24 @@ struct PilotPlan {
 // The pilot of docs/accuracy.md on levels N₀·2^k; `level(N)` is the trajectory at level N, run
 // in increasing N. Returns the choice with the level's configuration at the chosen N.
 template <class Level>
-SphChoice choose_by_pilot(const DoiModel& model, double target_rms_error, const PilotPlan& plan, Level level) {
+SphChoice choose_by_pilot(const DoiModel& model, double target_rms_error, const PilotPlan& plan, Level run_level,
+                          const PilotProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
   // What is left for the part that falls with N.
   const double planned = target_rms_error / sph_safety - plan.floor;
   const char* what = plan.pair ? "SPH pair preset" : "SPH preset";
+  const auto level = [&](std::size_t N) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto uu = run_level(N);
+    if (progress) {
+      char line[120];
+      std::snprintf(line, sizeof line, "sph %sN = %zu%s: %.2f s", plan.pair ? "pair " : "", N,
+                    plan.pair ? (" and " + std::to_string(2 * N)).c_str() : "",
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      progress(line);
+    }
+    return uu;
+  };
   // A strong flow can blow up the coarsest runs (shear U = 8, Pe = 21 at N = 250: the first step
   // moves a particle by more than π/2): the pilot then starts at the first N that runs, and the
   // choice is never below it. A failure after that is the flow's, not the resolution's.
@@ -151,7 +165,8 @@ SphChoice choose_by_pilot(const DoiModel& model, double target_rms_error, const 
 
 }  // namespace
 
-SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error) {
+SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error,
+                                const PilotProgress& progress) {
   if (!(target_rms_error >= sph_pair_min_target && target_rms_error <= 0.5))
     throw_invalid("target_rms_error", target_rms_error,
                   "[1e-3, 0.5] for the SPH method (below 1e-3 the pairs it needs pass the largest the fit measured, "
@@ -162,7 +177,7 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
       SphSolver solver(model, sph_preset_options(N));
       solver.on_warning = {};
       return sample_second_moments(solver, t_end);
-    });
+    }, progress);
   }
   // Each level is the pair that would run at its N, multiples 1 and 2 (ExtrapolatedSphSolver):
   // a chain sharing runs (N₀·2^k at multiple 2^k) would give every pair the step counts of the
@@ -172,7 +187,7 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
     ExtrapolatedSphSolver pair(model, sph_pair_preset_options(N));
     pair.set_on_warning({});
     return sample_second_moments(pair, t_end);
-  });
+  }, progress);
 }
 
 }  // namespace kinsph

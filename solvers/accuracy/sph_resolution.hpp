@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <memory>
 
+#include "kinsph/solvers/accuracy/pilot_progress.hpp"
 #include "kinsph/solvers/solver.hpp"
 #include "kinsph/solvers/sph/sph_options.hpp"
 
@@ -74,7 +75,9 @@ struct SphChoice {
 /// ≤ sph_max_particles (a pair: ≤ 2·sph_pair_max_pilot); ("t_end") unless t_end is finite in (0, 1000]; ("flow") if the
 /// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot/4 (pairs:
 /// sph_pair_max_pilot/4), or at a larger N than one that ran.
-SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error);
+/// `progress` hears of each pilot level as it ends.
+SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error,
+                                const PilotProgress& progress = {});
 
 /// The solver the choice describes: an SphSolver, or with `pair` an ExtrapolatedSphSolver; its
 /// warnings silenced.
