@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -56,8 +56,8 @@ double sph_finest_error(double last_difference, double rate) {
 
 namespace {
 
-// What differs between the single-run preset and the pair preset: the levels' trajectories, the
-// part that does not fall with N, and the range of targets.
+// What differs between the single-run preset and the pair preset besides the levels' runs: the
+// part that does not fall with N, the pilot's cap and the configuration of the choice.
 struct PilotPlan {
   double floor;
   std::size_t max_pilot;
