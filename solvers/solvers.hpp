@@ -27,5 +27,7 @@
 #include "kinsph/solvers/accuracy/bd_resolution.hpp"
 #include "kinsph/solvers/accuracy/extrapolated_sph_solver.hpp"
 #include "kinsph/solvers/accuracy/resolution.hpp"
+#include "kinsph/solvers/accuracy/richardson.hpp"
 #include "kinsph/solvers/accuracy/spectral_resolution.hpp"
+#include "kinsph/solvers/accuracy/sph_resolution.hpp"
 #include "kinsph/solvers/accuracy/uu_error.hpp"

@@ -140,6 +140,13 @@ TEST_CASE("what a pair cannot do is refused before anything runs, naming the opt
     CHECK(r.err.find("option " + option) != std::string::npos);
     CHECK(kinsph_test::count_lines(r.err) == 1);
   }
+  // "Before anything runs": on the strong mixed κ the pilot itself refuses 1e-3 (naming --accuracy),
+  // so a refusal naming the other option can only have come first.
+  const std::string strong = "run --method sph --flow custom --kappa=-4,6,0,-3,-2,8,0,-9,6 --U 5 --t-end 2 --quiet ";
+  CHECK(run(strong + "--accuracy 1e-3").err.find("option --accuracy") != std::string::npos);
+  CHECK(run(strong + "--accuracy 1e-3 --vtk " + kScratch + "/vtk").err.find("option --vtk") != std::string::npos);
+  CHECK(run(strong + "--accuracy 1e-3 --config " + kScratch + "/no_pair.toml").err.find("option --pair") !=
+        std::string::npos);
   // --pair alone starts from the Fibonacci set, the deterministic start.
   REQUIRE(run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.2 --N 200 --pair --quiet --summary " + kScratch +
               "/s.json")

@@ -52,6 +52,17 @@ TEST_CASE("the partner runs at 2N, H/sqrt(2) and twice the step multiple, or hal
   coarse.step_multiple = 1;
   coarse.N = (std::size_t{1} << 30) + 1;
   CHECK_THROWS_WITH_AS(extrapolation_partner(coarse), doctest::Contains("N"), InvalidArgument);
+  // The pair checks its partner before either run exists: no 2^30-particle store is made.
+  CHECK_THROWS_WITH_AS(ExtrapolatedSphSolver(kinsph_test::mixed_flow(), coarse), doctest::Contains("N"), InvalidArgument);
+}
+
+TEST_CASE("a pair takes only the Fibonacci start: a sampled one would repeat its first N samples") {
+  for (const char* sampled : {"isotropic", "nematic-z"}) {
+    SphOptions o = pair_coarse(200);
+    o.init = sampled;
+    CAPTURE(sampled);
+    CHECK_THROWS_WITH_AS(ExtrapolatedSphSolver(kinsph_test::mixed_flow(), o), doctest::Contains("init"), InvalidArgument);
+  }
 }
 
 TEST_CASE("the pair is 2 X(2N) - X(N) of the two runs made alone, bitwise, in steps exactly 2x") {

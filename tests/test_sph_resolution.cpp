@@ -165,9 +165,10 @@ TEST_CASE("the pilots tell each run as it ends, in the order they ran") {
   const Resolution spectral = choose_resolution(Method::spectral, model, 0.5, 1e-6, collect);
   REQUIRE_FALSE(lines.empty());
   CHECK(lines[0].find("spectral L = 4: ") == 0);
-  // Every degree the pilot ran, once: L and L + 4 around the choice are among them.
-  CHECK(std::any_of(lines.begin(), lines.end(), [&](const std::string& l) {
-    return l.find("spectral L = " + std::to_string(spectral.spectral.L + 4) + ":") == 0 ||
-           l.find("spectral L = " + std::to_string(spectral.spectral.L + 2) + ":") == 0;
-  }));
+  // Every degree the pilot ran, once (its runs are cached): L + 4, the choice's partner, among them.
+  std::vector<std::string> degrees;
+  for (const std::string& l : lines) degrees.push_back(l.substr(0, l.find(':')));
+  std::sort(degrees.begin(), degrees.end());
+  CHECK(std::adjacent_find(degrees.begin(), degrees.end()) == degrees.end());
+  CHECK(std::count(degrees.begin(), degrees.end(), "spectral L = " + std::to_string(spectral.spectral.L + 4)) == 1);
 }

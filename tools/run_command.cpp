@@ -155,8 +155,11 @@ int run_command(Options& o) {
   if (auto* pair = dynamic_cast<ExtrapolatedSphSolver*>(solver.get()); pair && bar) pair->set_on_warning({});
   bar.reset();
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  summary.uu_final = solver->second_moment();
-  summary.S_final = scalar_order_parameter(*summary.uu_final);
+  // A failed pair's runs stand at different times, and their combination is no state of either.
+  if (status == 0 || !dynamic_cast<ExtrapolatedSphSolver*>(solver.get())) {
+    summary.uu_final = solver->second_moment();
+    summary.S_final = scalar_order_parameter(*summary.uu_final);
+  }
   summary.steps = solver->steps();
   summary.t_final = solver->time();
   add_pair_extras(summary, *solver);

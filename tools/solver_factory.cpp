@@ -79,11 +79,13 @@ void refuse_for_pair(const Options& o, const std::string& method) {
   for (const char* one_run : {"vtk", "checkpoint", "restart"})
     if (o.given(one_run))
       throw UsageError{std::string("option --") + one_run + ": works on one SPH run's particles, and " + why +
-                       " runs two (allowed without --pair" + (o.given("pair") ? "" : ", or with --accuracy >= 3e-3") + ")"};
+                       " runs two (allowed " + (o.given("pair") ? "without --pair" : "with --accuracy >= 3e-3") + ")"};
   const std::string init = o.text("init", "fibonacci");
   if (o.given("init") && init != "fibonacci")
-    throw UsageError{"option --init: value '" + init + "' is a sampled start, whose first N samples the runs of " + why +
-                     " share, so that 2 X(2N) - X(N) is the mean of the other N: sqrt(2) times the noise of the run at 2N (allowed with --pair: fibonacci)"};
+    throw UsageError{"option --init: value '" + init + "' is not allowed with " + why +
+                     ", whose runs would share a sampled start's first N samples (2 X(2N) - X(N) is then the mean of the other N: sqrt(2) times the noise of the run at 2N) (allowed with --pair: fibonacci)"};
+  if (o.integer("N", 0) > (std::int64_t{1} << 30))
+    throw UsageError{"option --N: " + o.text("N", "") + " is too large for " + why + " (its run at 2N must have at most 2^31)"};
   if (o.given("step-multiple") && o.integer("step-multiple", 0) > (std::int64_t{1} << 19))
     throw UsageError{"option --step-multiple: " + o.text("step-multiple", "") + " is too large for " + why +
                      " (its run at 2N takes twice it, at most 2^20)"};

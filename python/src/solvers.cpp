@@ -49,7 +49,7 @@ std::vector<double> density_at(const Solver& s, const py::handle& points) {
 template <class S>
 void def_solver_methods(py::class_<BoundSolver<S>>& c) {
   using B = BoundSolver<S>;
-  c.def_property_readonly("method", [](const B& b) { return b.solver.method(); }, "sph, spectral or bd.")
+  c.def_property_readonly("method", [](const B& b) { return b.solver.method(); }, "sph, sph-pair, spectral or bd.")
       .def_property_readonly("time", [](const B& b) { return b.solver.time(); }, "The current time t (units 1/D_r).")
       .def_property_readonly("steps", [](const B& b) { return b.solver.steps(); }, "Time steps taken so far.")
       .def_property_readonly("U", [](const B& b) { return b.model.U; }, "The nematic strength U.")
@@ -182,10 +182,13 @@ void bind_sph_pair(py::module_& m) {
                   "SPHPair(*, U=7.5, flow=Flow.elongation(2.0), quiet=False, **options): SPH at N and 2N side by\n"
                   "side (kinsph run --pair), every quantity their extrapolation in 1/N, 2 X(2N) - X(N). options are\n"
                   "the coarse run's, as for SPH; the fine run has 2N particles, H / sqrt(2), twice the step multiple\n"
-                  "with auto_step (0 taken as 1) or half a fixed dt. Use a deterministic start (init='fibonacci'): a\n"
-                  "sampled one gives both runs the same first N samples. Warnings name the run's N.");
+                  "with auto_step (0 taken as 1) or half a fixed dt. The start is init='fibonacci' (the default here;\n"
+                  "a sampled one would give both runs the same first N samples: InvalidArgument). Warnings name the\n"
+                  "run's N.");
   c.def(py::init([](double U, const Flow& flow, bool quiet, const py::kwargs& kw) {
-          auto* b = new B(DoiModel{U, flow}, options_from<SphOptions>(kw));
+          SphOptions o = options_from<SphOptions>(kw);
+          if (!kw.contains("init")) o.init = "fibonacci";  // the only start a pair takes (as --pair)
+          auto* b = new B(DoiModel{U, flow}, o);
           if (quiet) {
             b->solver.set_on_warning({});
           } else {

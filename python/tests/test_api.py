@@ -217,6 +217,10 @@ def test_sph_pair_is_2_fine_minus_coarse_of_the_two_runs_alone():
     fine = kinsph.SPH(N=600, H=0.5 / math.sqrt(2.0), step_multiple=2, **kw).run(0.5, every=0.1).uu
     assert np.array_equal(uu, 2 * fine - coarse)
     assert pair.steps == 2 * pair.coarse_steps  # fixed widths: the limits halve with N
+    # As `kinsph run --pair`: the Fibonacci start by default, a sampled one refused.
+    assert kinsph.SPHPair(N=100, quiet=True).coarse_options.init == "fibonacci"
+    with pytest.raises(kinsph.InvalidArgument, match="init"):
+        kinsph.SPHPair(N=100, init="isotropic", quiet=True)
 
 
 def test_source_cap_is_the_cli_option_and_refused_with_adaptive_widths():

@@ -24,7 +24,13 @@ SphOptions extrapolation_partner(SphOptions o) {
 
 namespace {
 
+// The coarse run's options, checked with its partner's before either run allocates anything.
 SphOptions coarse_with_equal_steps(SphOptions o) {
+  (void)extrapolation_partner(o);
+  if (o.init != "fibonacci")
+    throw_invalid("init", o.init,
+                  "fibonacci for a pair (a sampled start gives both runs the same first N samples, and 2 X(2N) - X(N) is "
+                  "then the mean of the other N: sqrt(2) times the noise of the run at 2N)");
   if (o.auto_step && o.step_multiple == 0) o.step_multiple = 1;
   return o;
 }

@@ -4,9 +4,9 @@
 // count (H² ∝ 1/N) the kernel's leading bias is c·H² ∝ 1/N, and with `--dt auto` in equal steps
 // (SphOptions::step_multiple m and 2m, whose counts are exactly 2× where the limits halve with N:
 // fixed widths; with adaptive widths nearly) Euler's O(dt) error is the same series, so the pair
-// cancels both and leaves the next terms (H⁴, dt², and what the neighbour count sets). Both runs
-// share the start's seed: a sampled start gives them the same first N samples, and the pair is
-// then √2 noisier at t = 0 than the fine run (the Fibonacci start has no such noise). Why a Solver: `run`, its observers, `compare` and the --accuracy preset drive it
+// cancels both and leaves the next terms (H⁴, dt², and what the neighbour count sets). The start
+// is the Fibonacci set: a sampled one, from one seed, would give both runs the same first N
+// samples, and the pair √2 times the fine run's noise at t = 0. Why a Solver: `run`, its observers, `compare` and the --accuracy preset drive it
 // like any method, and its ⟨uu⟩ trajectory is the extrapolated one.
 #include <Eigen/Dense>
 #include <algorithm>
@@ -29,7 +29,9 @@ SphOptions extrapolation_partner(SphOptions coarse);
 
 class ExtrapolatedSphSolver final : public Solver {
  public:
-  /// `coarse` is the run at N; the partner at 2N is extrapolation_partner(coarse).
+  /// `coarse` is the run at N; the partner at 2N is extrapolation_partner(coarse) (its
+  /// InvalidArgument, before either run is made). InvalidArgument("init") unless the start is
+  /// fibonacci: a sampled one gives both runs the same first N samples.
   ExtrapolatedSphSolver(const DoiModel& model, const SphOptions& coarse);
 
   std::string method() const override { return "sph-pair"; }
@@ -37,7 +39,9 @@ class ExtrapolatedSphSolver final : public Solver {
   double time() const override { return std::min(coarse_.time(), fine_.time()); }
   /// The fine run's steps (it has twice the coarse run's with auto steps).
   std::uint64_t steps() const override { return fine_.steps(); }
-  /// Coarse run first, then the fine one; a RuntimeFailure names the run's N.
+  /// Coarse run first, then the fine one; a RuntimeFailure names the run's N. After one the runs
+  /// may stand at different times (each at the start of its failed step or at the target), so the
+  /// moments then mix two times: time() is the earlier.
   void advance_to(double t_target) override;
   Eigen::Matrix3d second_moment() const override;
   FourthMoment fourth_moment() const override;

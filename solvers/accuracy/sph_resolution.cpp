@@ -75,15 +75,22 @@ SphChoice choose_by_pilot(const DoiModel& model, double target_rms_error, const 
   const char* what = plan.pair ? "SPH pair preset" : "SPH preset";
   const auto level = [&](std::size_t N) {
     const auto t0 = std::chrono::steady_clock::now();
-    auto uu = run_level(N);
-    if (progress) {
+    const auto tell = [&](const char* how) {
+      if (!progress) return;
       char line[120];
-      std::snprintf(line, sizeof line, "sph %sN = %zu%s: %.2f s", plan.pair ? "pair " : "", N,
-                    plan.pair ? (" and " + std::to_string(2 * N)).c_str() : "",
+      std::snprintf(line, sizeof line, "sph %sN = %zu%s%s: %.2f s", plan.pair ? "pair " : "", N,
+                    plan.pair ? (" and " + std::to_string(2 * N)).c_str() : "", how,
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       progress(line);
+    };
+    try {
+      auto uu = run_level(N);
+      tell("");
+      return uu;
+    } catch (const RuntimeFailure&) {
+      tell(" (failed)");
+      throw;
     }
-    return uu;
   };
   // A strong flow can blow up the coarsest runs (shear U = 8, Pe = 21 at N = 250: the first step
   // moves a particle by more than π/2): the pilot then starts at the first N that runs, and the
