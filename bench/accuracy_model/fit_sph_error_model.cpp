@@ -13,7 +13,8 @@
 //       error and the wall seconds of the pilot and of the run.
 // CASEs: the time-to-accuracy grid's flows (elongation, shear, planar, mixed: the fit) and the
 // held-out ones (shear2, shear6, planar5, mixed17; mixed6, biaxial, elongation2) and strongly
-// ordered fast shear (shear8 to t = 2, shear8-t6 to t = 6: U = 8, Pe = 21).
+// ordered fast shear (shear8 to t = 2, shear8-t6 to t = 6: U = 8, Pe = 21), and the grid's
+// tumbling shear (U = 6, Pe = 3 to t = 8, as shear6 to t = 4).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -55,7 +56,8 @@ std::map<std::string, Case> cases() {
           {"planar5", {{5.0, Flow::planar_elongation(2.0)}, 4.0}}, {"mixed17", {{5.0, Flow(strong)}, 2.0}},
           {"shear8", {{8.0, Flow::shear(21.0)}, 2.0}}, {"shear8-t6", {{8.0, Flow::shear(21.0)}, 6.0}},
           {"mixed6", {{3.0, Flow(moderate)}, 4.0}}, {"biaxial", {{3.0, Flow(biaxial)}, 6.0}},
-          {"elongation2", {{2.0, Flow::elongation(6.0)}, 3.0}}};
+          {"elongation2", {{2.0, Flow::elongation(6.0)}, 3.0}},
+          {"tumbling", {{6.0, Flow::shear(3.0)}, 8.0}}};
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
