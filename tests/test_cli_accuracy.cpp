@@ -96,7 +96,7 @@ TEST_CASE("compare --method sph --accuracy E runs the preset's choice and measur
   CHECK(j["uu_error_rms"].get<double>() <= 1e-2);
 }
 
-TEST_CASE("below 3e-3, compare --method sph --accuracy E runs the preset's pair and measures it within E") {
+TEST_CASE("below 4e-3, compare --method sph --accuracy E runs the preset's pair and measures it within E") {
   const kinsph::DoiModel model{4.0, kinsph::Flow::shear(1.0)};
   const auto expected = kinsph::choose_resolution(kinsph::Method::sph, model, 0.5, 2e-3);
   REQUIRE(expected.sph_pair);

@@ -102,7 +102,7 @@ TEST_CASE("the SPH preset's N meets 1e-2 and 5e-3 on held-out flows") {
   }
 }
 
-TEST_CASE("below 3e-3 the preset runs a pair, and its N meets 2e-3 and 1e-3 on held-out flows") {
+TEST_CASE("below 4e-3 the preset runs a pair, and its N meets 3e-3 to 1e-3 on held-out flows") {
   // The held-out flows of the single-run test above, t ≤ 2; the strong mixed κ is refused at 1e-3
   // (its pilot to the pair (2000, 4000) still has an error of 1e-2 and asks for N ≈ 10⁵), which
   // the refusal names. The pair runs as ExtrapolatedSphSolver (make_solver), as `kinsph run
@@ -112,7 +112,7 @@ TEST_CASE("below 3e-3 the preset runs a pair, and its N meets 2e-3 and 1e-3 on h
     DoiModel model;
     std::vector<double> targets;
   };
-  for (const HeldOut& f : {HeldOut{"shear U=2 Pe=2", {2.0, Flow::shear(2.0)}, {2e-3, 1e-3}},
+  for (const HeldOut& f : {HeldOut{"shear U=2 Pe=2", {2.0, Flow::shear(2.0)}, {3e-3, 2e-3, 1e-3}},
                            HeldOut{"planar U=5 Pe=2", {5.0, Flow::planar_elongation(2.0)}, {1e-3}}}) {
     const double t_end = 2;
     SpectralSolver oracle_solver(f.model, SpectralOptions{32, 1e-10, "isotropic", 0.0});
@@ -135,10 +135,10 @@ TEST_CASE("below 3e-3 the preset runs a pair, and its N meets 2e-3 and 1e-3 on h
                        doctest::Contains("reaches with N <= 4000"), InvalidArgument);
 }
 
-TEST_CASE("the preset's form changes at sph_min_target: a pair below it, one run from it on") {
+TEST_CASE("the preset's form changes at sph_pair_below: a pair below it, one run from it on") {
   const DoiModel model{2.0, Flow::shear(2.0)};
-  const Resolution below = choose_resolution(Method::sph, model, 0.5, 2.9e-3);
-  const Resolution at = choose_resolution(Method::sph, model, 0.5, sph_min_target);
+  const Resolution below = choose_resolution(Method::sph, model, 0.5, 0.99 * sph_pair_below);
+  const Resolution at = choose_resolution(Method::sph, model, 0.5, sph_pair_below);
   CHECK(below.sph_pair);
   CHECK(below.sph.integrator == IntegratorKind::euler);
   CHECK(below.description.find("sph pair N = ") != std::string::npos);

@@ -74,8 +74,8 @@ std::vector<OptionSpec> make_table() {
       {"step-multiple", kSph, "", "an integer in [0, 2^20]", "with --dt auto: 0, full steps at the limit and a shortened last one before each output; m >= 1, each output interval in equal steps, a multiple of m in number (extrapolate's runs at N, 2N, 4N take 1, 2, 4 times m, and m = 1 if not given)", integer_in(0, 1 << 20)},
       {"source-cap", kSph, "", "0 (off) or a number in [1, 1e6]", "with --width fixed (not cusp): merge sources where a particle has 2x this many neighbours or more (peaked states)", real_in(0, 1e6, Ends::closed)},
       {"closure", kClosure, "", choices(join(closure_names(), "|")), "closure of <uuuu> in the second-moment equation", one_of(closure_names()), kMethodCommands & ~kClosureErrorCommand},
-      {"accuracy", kSph | kSpectral | kBd, "", "a number in (0, 0.5] (bd: >= 1e-4; sph: >= 1e-3; isotropic start, fibonacci for sph and only fibonacci below 3e-3)",
-       "target RMS |d<uu>|_F over the run: picks N and dt (bd), L and tol (spectral) or N, H, kernel, widths and step (sph; below 3e-3 an (N, 2N) pair); explicit options override it", real_in(0, 0.5, Ends::open_low), kRunCommand | kCompareCommand},
+      {"accuracy", kSph | kSpectral | kBd, "", "a number in (0, 0.5] (bd: >= 1e-4; sph: >= 1e-3; isotropic start, fibonacci for sph and only fibonacci below 4e-3)",
+       "target RMS |d<uu>|_F over the run: picks N and dt (bd), L and tol (spectral) or N, H, kernel, widths and step (sph; below 4e-3 an (N, 2N) pair); explicit options override it", real_in(0, 0.5, Ends::open_low), kRunCommand | kCompareCommand},
       {"pair", kSph, "", "a flag (in a config file: true or false)", "run N and 2N (H / sqrt 2, twice the step multiple or half a fixed --dt) side by side and output their extrapolation in 1/N, 2 X(2N) - X(N); fibonacci start only (the default with it)", boolean(), kRunCommand | kCompareCommand, "", true},
 
       // The commands' own options.

@@ -70,16 +70,16 @@ void refuse_inapplicable(const Options& o, const std::string& method) {
 bool runs_pair(const Options& o, const std::string& method) {
   if (method != "sph") return false;
   if (o.given("pair")) return o.flag("pair");
-  return o.given("accuracy") && o.real("accuracy", 1.0) < sph_min_target;
+  return o.given("accuracy") && o.real("accuracy", 1.0) < sph_pair_below;
 }
 
 void refuse_for_pair(const Options& o, const std::string& method) {
   if (!runs_pair(o, method)) return;
-  const std::string why = o.given("pair") ? "--pair" : "--pair (the --accuracy preset's choice below 3e-3)";
+  const std::string why = o.given("pair") ? "--pair" : "--pair (the --accuracy preset's choice below 4e-3)";
   for (const char* one_run : {"vtk", "checkpoint", "restart"})
     if (o.given(one_run))
       throw UsageError{std::string("option --") + one_run + ": works on one SPH run's particles, and " + why +
-                       " runs two (allowed " + (o.given("pair") ? "without --pair" : "with --accuracy >= 3e-3") + ")"};
+                       " runs two (allowed " + (o.given("pair") ? "without --pair" : "with --accuracy >= 4e-3") + ")"};
   const std::string init = o.text("init", "fibonacci");
   if (o.given("init") && init != "fibonacci")
     throw UsageError{"option --init: value '" + init + "' is not allowed with " + why +
@@ -100,11 +100,11 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
     throw UsageError{"option --accuracy: the error models are measured from an isotropic start (allowed with: --init "
                      "isotropic, or fibonacci for sph)"};
   // Known before the pilot runs: the preset's form at E (choose_sph_resolution).
-  const bool pair = target < sph_min_target;
+  const bool pair = target < sph_pair_below;
   if (method == "sph" && o.given("pair") && o.flag("pair") != pair)
     throw UsageError{std::string("option --pair: ") + (pair ? "false" : "true") + " is not the --accuracy preset's choice at " +
                      o.text("accuracy", "") + ", whose error model is measured " +
-                     (pair ? "for the pair below 3e-3" : "for one run at 3e-3 and above") + " (allowed: leave --pair out)"};
+                     (pair ? "for the pair below 4e-3" : "for one run at 4e-3 and above") + " (allowed: leave --pair out)"};
   Resolution r;
   try {
     const Method m = method == "bd" ? Method::bd : method == "sph" ? Method::sph : Method::spectral;

@@ -15,7 +15,7 @@ std::vector<std::string> closure_names();
 /// not use: accepted silently, it would be recorded in the summary as if it had been.
 void refuse_inapplicable(const Options& options, const std::string& method);
 DoiModel make_model(const Options& options);
-/// Whether `method` runs an SPH pair (ExtrapolatedSphSolver): --pair, or --accuracy below 3e-3
+/// Whether `method` runs an SPH pair (ExtrapolatedSphSolver): --pair, or --accuracy below 4e-3
 /// without --pair (the preset's choice there).
 bool runs_pair(const Options& options, const std::string& method);
 /// UsageError, before anything runs, for what a pair cannot do: one run's particles (--vtk,

@@ -33,7 +33,7 @@ struct Resolution {
 Resolution choose_resolution(Method method, const DoiModel& model, double t_end, double target_rms_error,
                              const PilotProgress& progress = {});
 
-/// The solver the resolution describes (for SPH below sph_min_target the pair,
+/// The solver the resolution describes (for SPH below sph_pair_below the pair,
 /// ExtrapolatedSphSolver: `sph` alone is its coarse run); SPH's warnings silenced.
 std::unique_ptr<Solver> make_solver(const Resolution& resolution, const DoiModel& model);
 

@@ -179,7 +179,8 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
                   "[1e-3, 0.5] for the SPH method (below 1e-3 the pairs it needs pass the largest the fit measured, "
                   "(4000, 8000))");
   if (!(t_end > 0 && t_end <= 1000)) throw_invalid("t_end", t_end, "(0, 1000]");
-  if (target_rms_error >= sph_min_target) {
+  static_assert(sph_pair_below >= sph_min_target, "the single run is used only where its model holds");
+  if (target_rms_error >= sph_pair_below) {
     return choose_by_pilot(model, target_rms_error, {sph_floor, sph_max_pilot, false}, [&](std::size_t N) {
       SphSolver solver(model, sph_preset_options(N));
       solver.on_warning = {};

@@ -11,7 +11,7 @@
 // pilot; sph_floor bounds it from the fit flows. The run is planned for
 // (falling part) + sph_floor ≤ E/s, s = sph_safety: within the pilot's range from the bound
 // d_j + d_{j+1} + … + e(finest) on run j's error (no rate assumed), beyond it at p, at most one
-// doubling past the finest pilot run. Below sph_min_target the same pilot and plan run on pairs
+// doubling past the finest pilot run. Below sph_pair_below the same pilot and plan run on pairs
 // (N, 2N) extrapolated in 1/N (ExtrapolatedSphSolver, sph_pair_preset_options), with the pair's
 // own floor, down to sph_pair_min_target.
 #include <cstddef>
@@ -33,7 +33,8 @@ inline constexpr double sph_floor = 1e-3;
 /// 1.25 also covers a fall of the rate by 0.32 over the one extrapolated doubling (2^0.32 = 1.25).
 inline constexpr double sph_safety = 1.25;
 /// At 3e-3 the falling part is planned for 1.4e-3 (E/s less the floor), which takes N = 1000–7500
-/// on the measured flows; below it the N asked for passes what the fit measured (N = 8000).
+/// on the measured flows; below it the N asked for passes what the fit measured (N = 8000). The
+/// single run's model holds from here; the preset takes it from sph_pair_below on.
 inline constexpr double sph_min_target = 3e-3;
 /// The pilot's largest run; the chosen N is at most twice it (the largest N the fit measured).
 inline constexpr std::size_t sph_max_pilot = 4000;
@@ -56,21 +57,25 @@ inline constexpr double sph_pair_neighbours = 200;
 /// The pair preset's part that the pilot's differences do not see, largest on the fit flows:
 /// true error less estimate 8.3e-5 (shear U = 4, the pair (4000, 8000); docs/accuracy.md).
 inline constexpr double sph_pair_floor = 1e-4;
-/// Below sph_min_target the preset runs pairs, down to this target.
+/// Below sph_pair_below the preset runs pairs, down to this target.
 inline constexpr double sph_pair_min_target = 1e-3;
+/// Where the pair takes over from the single run: `compare --accuracy` end to end on five flows
+/// of the grid (docs/accuracy.md, "the presets end to end"), the single run is cheaper at 5e-3
+/// (8.8 s against 11.8 s in all) and the pair at 3e-3 (18.1 s against 26.1 s; 4.3× in shear).
+inline constexpr double sph_pair_below = 4e-3;
 /// The pair pilot's finest level (its runs go to twice it); the chosen pair is at most twice it.
 inline constexpr std::size_t sph_pair_max_pilot = 2000;
 
 struct SphChoice {
   SphOptions options;  // the run's, or with `pair` the coarse run's (ExtrapolatedSphSolver)
-  bool pair = false;   // below sph_min_target: the pair at N and 2N, extrapolated in 1/N
+  bool pair = false;   // below sph_pair_below: the pair at N and 2N, extrapolated in 1/N
   double predicted_rms_error = 0;  // the falling part's bound or extrapolation + sph_floor (≤ E/s)
   double rate = 0;                 // p, clamped
   std::size_t pilot_largest_N = 0; // the finest pilot run
   double pilot_seconds = 0;
 };
 
-/// With E ≥ sph_min_target one run (`pair` false), below it a pair. InvalidArgument
+/// With E ≥ sph_pair_below one run (`pair` false), below it a pair. InvalidArgument
 /// ("target_rms_error") unless E is finite in [sph_pair_min_target, 0.5] and the N it needs is
 /// ≤ sph_max_particles (a pair: ≤ 2·sph_pair_max_pilot); ("t_end") unless t_end is finite in (0, 1000]; ("flow") if the
 /// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot/4 (pairs:
