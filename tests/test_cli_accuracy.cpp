@@ -147,6 +147,9 @@ TEST_CASE("what a pair cannot do is refused before anything runs, naming the opt
   CHECK(run(strong + "--accuracy 1e-3 --vtk " + kScratch + "/vtk").err.find("option --vtk") != std::string::npos);
   CHECK(run(strong + "--accuracy 1e-3 --config " + kScratch + "/no_pair.toml").err.find("option --pair") !=
         std::string::npos);
+  // Where the preset falls back to one run (3e-3 on this flow), a given --pair is refused after the pilot.
+  CHECK(run(strong + "--accuracy 3e-3 --pair").err.find("option --pair: the --accuracy preset chose one run") !=
+        std::string::npos);
   // --pair alone starts from the Fibonacci set, the deterministic start.
   REQUIRE(run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.2 --N 200 --pair --quiet --summary " + kScratch +
               "/s.json")

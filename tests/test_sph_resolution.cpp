@@ -133,6 +133,15 @@ TEST_CASE("below 4e-3 the preset runs a pair, and its N meets 3e-3 to 1e-3 on he
   strong << -4, 6, 0, -3, -2, 8, 0, -9, 6;
   CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, {5.0, Flow(strong)}, 2.0, 1e-3),
                        doctest::Contains("reaches with N <= 4000"), InvalidArgument);
+  // From 3e-3 up the single run's model holds too: where the pairs' pilot stops short, one run is
+  // chosen (its measured error there, 1.3e-3 at N = 7532, is in docs/accuracy.md).
+  std::vector<std::string> told;
+  const Resolution fallback = choose_resolution(Method::sph, {5.0, Flow(strong)}, 2.0, 3e-3,
+                                                [&](const std::string& line) { told.push_back(line); });
+  CHECK_FALSE(fallback.sph_pair);
+  CHECK(fallback.sph.integrator == IntegratorKind::heun);
+  CHECK(fallback.predicted_rms_error <= 3e-3 / sph_safety * (1 + 1e-12));
+  CHECK(std::any_of(told.begin(), told.end(), [](const std::string& l) { return l.find("sph pair refused") == 0; }));
 }
 
 TEST_CASE("the preset's form changes at sph_pair_below: a pair below it, one run from it on") {

@@ -116,6 +116,10 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
   } catch (const InvalidArgument& e) {
     throw UsageError{"option --accuracy: " + std::string(e.what())};
   }
+  // From 3e-3 to 4e-3 the preset may fall back to one run where the pairs cannot reach E.
+  if (method == "sph" && o.given("pair") && o.flag("pair") != r.sph_pair)
+    throw UsageError{"option --pair: the --accuracy preset chose one run at " + o.text("accuracy", "") +
+                     " on this flow, where its pair pilot asks for more than its cap (allowed: leave --pair out)"};
   // The preset fills in; what the user wrote stands.
   auto choose = [&o](const char* name, const std::string& value) {
     if (!o.given(name)) o.set(name, value);

@@ -180,22 +180,39 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
                   "(4000, 8000))");
   if (!(t_end > 0 && t_end <= 1000)) throw_invalid("t_end", t_end, "(0, 1000]");
   static_assert(sph_pair_below >= sph_min_target, "the single run is used only where its model holds");
-  if (target_rms_error >= sph_pair_below) {
+  const auto single = [&] {
     return choose_by_pilot(model, target_rms_error, {sph_floor, sph_max_pilot, false}, [&](std::size_t N) {
       SphSolver solver(model, sph_preset_options(N));
       solver.on_warning = {};
       return sample_second_moments(solver, t_end);
     }, progress);
-  }
+  };
+  if (target_rms_error >= sph_pair_below) return single();
   // Each level is the pair that would run at its N, multiples 1 and 2 (ExtrapolatedSphSolver):
   // a chain sharing runs (N₀·2^k at multiple 2^k) would give every pair the step counts of the
   // coarsest run's rounding, finer than the chosen pair's where the output interval bounds the
   // steps.
-  return choose_by_pilot(model, target_rms_error, {sph_pair_floor, sph_pair_max_pilot, true}, [&](std::size_t N) {
-    ExtrapolatedSphSolver pair(model, sph_pair_preset_options(N));
-    pair.set_on_warning({});
-    return sample_second_moments(pair, t_end);
-  }, progress);
+  const auto pairs_start = std::chrono::steady_clock::now();
+  const auto pair_pilot_seconds = [&](std::chrono::steady_clock::time_point end) {
+    return std::chrono::duration<double>(end - pairs_start).count();
+  };
+  try {
+    return choose_by_pilot(model, target_rms_error, {sph_pair_floor, sph_pair_max_pilot, true}, [&](std::size_t N) {
+      ExtrapolatedSphSolver pair(model, sph_pair_preset_options(N));
+      pair.set_on_warning({});
+      return sample_second_moments(pair, t_end);
+    }, progress);
+  } catch (const InvalidArgument& e) {
+    // From sph_min_target up the single run's model holds too, and on strongly ordered flows its
+    // pilot, to N = 4000 with the run at up to 8000, reaches where the pairs' stops at (2000,
+    // 4000): the strong mixed κ at 3e-3 is refused as a pair and met as one run (docs/accuracy.md).
+    if (target_rms_error < sph_min_target) throw;
+    if (progress) progress(std::string("sph pair refused (") + e.what() + "): one run instead");
+    const auto start = std::chrono::steady_clock::now();
+    SphChoice c = single();
+    c.pilot_seconds += pair_pilot_seconds(start);  // the pairs' pilot is part of the wait
+    return c;
+  }
 }
 
 }  // namespace kinsph

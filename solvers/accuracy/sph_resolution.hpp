@@ -75,7 +75,8 @@ struct SphChoice {
   double pilot_seconds = 0;
 };
 
-/// With E ≥ sph_pair_below one run (`pair` false), below it a pair. InvalidArgument
+/// With E ≥ sph_pair_below one run (`pair` false), below it a pair; from sph_min_target up, where
+/// the pair preset refuses the flow or the target, one run. InvalidArgument
 /// ("target_rms_error") unless E is finite in [sph_pair_min_target, 0.5] and the N it needs is
 /// ≤ sph_max_particles (a pair: ≤ 2·sph_pair_max_pilot); ("t_end") unless t_end is finite in (0, 1000]; ("flow") if the
 /// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot/4 (pairs:
