@@ -132,8 +132,8 @@ TEST_CASE("what a pair cannot do is refused before anything runs, naming the opt
            {"--pair --checkpoint " + kScratch + "/c.ckpt", "--checkpoint"},
            {"--pair --init isotropic", "--init"},
            {"--accuracy 1e-3 --init nematic-z", "--init"},
-           {"--accuracy 2e-3 --config " + kScratch + "/no_pair.toml", "--pair"},
-           {"--accuracy 1e-2 --pair", "--pair"}}) {
+           // pair = false asks for one run, whose model starts at 3e-3.
+           {"--accuracy 2e-3 --config " + kScratch + "/no_pair.toml", "--accuracy"}}) {
     const auto r = run(base + args);
     INFO(args << ": " << r.err);
     CHECK(r.status == 2);
@@ -145,11 +145,9 @@ TEST_CASE("what a pair cannot do is refused before anything runs, naming the opt
   const std::string strong = "run --method sph --flow custom --kappa=-4,6,0,-3,-2,8,0,-9,6 --U 5 --t-end 2 --quiet ";
   CHECK(run(strong + "--accuracy 1e-3").err.find("option --accuracy") != std::string::npos);
   CHECK(run(strong + "--accuracy 1e-3 --vtk " + kScratch + "/vtk").err.find("option --vtk") != std::string::npos);
-  CHECK(run(strong + "--accuracy 1e-3 --config " + kScratch + "/no_pair.toml").err.find("option --pair") !=
-        std::string::npos);
-  // Where the preset falls back to one run (3e-3 on this flow), a given --pair is refused after the pilot.
-  CHECK(run(strong + "--accuracy 3e-3 --pair").err.find("option --pair: the --accuracy preset chose one run") !=
-        std::string::npos);
+  // Where the preset falls back to one run (3e-3 on this flow), a given --pair asks for the pair
+  // alone: its refusal, not a run of the other form.
+  CHECK(run(strong + "--accuracy 3e-3 --pair").err.find("the SPH pair preset reaches") != std::string::npos);
   // --pair alone starts from the Fibonacci set, the deterministic start.
   REQUIRE(run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.2 --N 200 --pair --quiet --summary " + kScratch +
               "/s.json")

@@ -141,7 +141,16 @@ TEST_CASE("below 4e-3 the preset runs a pair, and its N meets 3e-3 to 1e-3 on he
   CHECK_FALSE(fallback.sph_pair);
   CHECK(fallback.sph.integrator == IntegratorKind::heun);
   CHECK(fallback.predicted_rms_error <= 3e-3 / sph_safety * (1 + 1e-12));
-  CHECK(std::any_of(told.begin(), told.end(), [](const std::string& l) { return l.find("sph pair refused") == 0; }));
+  CHECK(std::any_of(told.begin(), told.end(), [](const std::string& l) { return l.find("sph pairs refused") == 0; }));
+  CHECK(fallback.description.find("the pairs' pilot refused") != std::string::npos);
+}
+
+TEST_CASE("a form asked for is run where its model holds, with no fallback") {
+  const DoiModel model{2.0, Flow::shear(2.0)};
+  CHECK(choose_resolution(Method::sph, model, 0.5, 1e-2, {}, SphPresetForm::pair).sph_pair);
+  CHECK_FALSE(choose_resolution(Method::sph, model, 0.5, 3e-3, {}, SphPresetForm::single).sph_pair);
+  CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, model, 0.5, 2e-3, {}, SphPresetForm::single),
+                       doctest::Contains("[3e-3, 0.5] for one SPH run"), InvalidArgument);
 }
 
 TEST_CASE("the preset's form changes at sph_pair_below: a pair below it, one run from it on") {

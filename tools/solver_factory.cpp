@@ -75,11 +75,12 @@ bool runs_pair(const Options& o, const std::string& method) {
 
 void refuse_for_pair(const Options& o, const std::string& method) {
   if (!runs_pair(o, method)) return;
-  const std::string why = o.given("pair") ? "--pair" : "--pair (the --accuracy preset's choice below 4e-3)";
+  const std::string why = o.given("pair") ? "--pair" : "--pair (the --accuracy preset's form below 4e-3)";
   for (const char* one_run : {"vtk", "checkpoint", "restart"})
     if (o.given(one_run))
       throw UsageError{std::string("option --") + one_run + ": works on one SPH run's particles, and " + why +
-                       " runs two (allowed " + (o.given("pair") ? "without --pair" : "with --accuracy >= 4e-3") + ")"};
+                       " runs two (allowed " +
+                       (o.given("pair") ? "without --pair" : "with --accuracy >= 4e-3, or >= 3e-3 and pair = false in a --config file: one run") + ")"};
   const std::string init = o.text("init", "fibonacci");
   if (o.given("init") && init != "fibonacci")
     throw UsageError{"option --init: value '" + init + "' is not allowed with " + why +
@@ -99,12 +100,10 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
   if (init != "isotropic" && !(method == "sph" && init == "fibonacci"))
     throw UsageError{"option --accuracy: the error models are measured from an isotropic start (allowed with: --init "
                      "isotropic, or fibonacci for sph)"};
-  // Known before the pilot runs: the preset's form at E (choose_sph_resolution).
-  const bool pair = target < sph_pair_below;
-  if (method == "sph" && o.given("pair") && o.flag("pair") != pair)
-    throw UsageError{std::string("option --pair: ") + (pair ? "false" : "true") + " is not the --accuracy preset's choice at " +
-                     o.text("accuracy", "") + ", whose error model is measured " +
-                     (pair ? "for the pair below 4e-3" : "for one run at 4e-3 and above") + " (allowed: leave --pair out)"};
+  // A given --pair (true or false) asks for that form; without it the preset picks (sph_pair_below).
+  const SphPresetForm form = method != "sph" || !o.given("pair") ? SphPresetForm::automatic
+                             : o.flag("pair")                   ? SphPresetForm::pair
+                                                                : SphPresetForm::single;
   Resolution r;
   try {
     const Method m = method == "bd" ? Method::bd : method == "sph" ? Method::sph : Method::spectral;
@@ -112,14 +111,10 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
     PilotProgress progress;
     if (!o.flag("quiet") && isatty(STDERR_FILENO))
       progress = [](const std::string& line) { std::fprintf(stderr, "accuracy pilot: %s\n", line.c_str()); };
-    r = choose_resolution(m, model, t_end, target, progress);
+    r = choose_resolution(m, model, t_end, target, progress, form);
   } catch (const InvalidArgument& e) {
     throw UsageError{"option --accuracy: " + std::string(e.what())};
   }
-  // From 3e-3 to 4e-3 the preset may fall back to one run where the pairs cannot reach E.
-  if (method == "sph" && o.given("pair") && o.flag("pair") != r.sph_pair)
-    throw UsageError{"option --pair: the --accuracy preset chose one run at " + o.text("accuracy", "") +
-                     " on this flow, where its pair pilot asks for more than its cap (allowed: leave --pair out)"};
   // The preset fills in; what the user wrote stands.
   auto choose = [&o](const char* name, const std::string& value) {
     if (!o.given(name)) o.set(name, value);

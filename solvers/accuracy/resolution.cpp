@@ -20,7 +20,7 @@ std::string format(const char* pattern, auto... values) {
 }  // namespace
 
 Resolution choose_resolution(Method method, const DoiModel& model, double t_end, double target_rms_error,
-                             const PilotProgress& progress) {
+                             const PilotProgress& progress, SphPresetForm sph_form) {
   Resolution r;
   r.method = method;
   switch (method) {
@@ -46,17 +46,17 @@ Resolution choose_resolution(Method method, const DoiModel& model, double t_end,
       return r;
     }
     case Method::sph: {
-      const SphChoice c = choose_sph_resolution(model, t_end, target_rms_error, progress);
+      const SphChoice c = choose_sph_resolution(model, t_end, target_rms_error, progress, sph_form);
       r.sph = c.options;
       r.sph_pair = c.pair;
       r.predicted_rms_error = c.predicted_rms_error;
       const SphOptions& o = c.options;
       r.description = format(
           "accuracy %g: sph %sN = %zu%s, H = %.3g, %s kernel, %s widths, %s pilot, %s, dt auto x %g%s, %s start "
-          "(predicted RMS <uu> error %.2g; pilot to %sN = %zu, rate %.2f, %.2f s)",
+          "(predicted RMS <uu> error %.2g; %spilot to %sN = %zu, rate %.2f, %.2f s)",
           target_rms_error, c.pair ? "pair " : "", o.N, c.pair ? (" and " + std::to_string(2 * o.N)).c_str() : "", o.H, to_string(o.kernel), to_string(o.width), to_string(o.pilot),
           to_string(o.integrator), o.step_safety, c.pair ? " in equal steps" : "", o.init.c_str(), c.predicted_rms_error,
-          c.pair ? "the pair at " : "", c.pilot_largest_N, c.rate,
+          c.pairs_refused ? "the pairs' pilot refused, " : "", c.pair ? "the pair at " : "", c.pilot_largest_N, c.rate,
           c.pilot_seconds);
       return r;
     }

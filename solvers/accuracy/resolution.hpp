@@ -8,6 +8,7 @@
 #include <string>
 
 #include "kinsph/solvers/accuracy/pilot_progress.hpp"
+#include "kinsph/solvers/accuracy/sph_resolution.hpp"
 #include "kinsph/solvers/bd/brownian_solver.hpp"
 #include "kinsph/solvers/solver.hpp"
 #include "kinsph/solvers/spectral/spectral_solver.hpp"
@@ -30,8 +31,9 @@ struct Resolution {
 /// The method's own InvalidArgument for E and t_end.
 /// `progress` hears of each pilot run of the SPH and spectral pilots as it ends (BD's is one
 /// short run).
+/// `sph_form`: SPH's form (sph_resolution.hpp; one run or a pair where the user says which).
 Resolution choose_resolution(Method method, const DoiModel& model, double t_end, double target_rms_error,
-                             const PilotProgress& progress = {});
+                             const PilotProgress& progress = {}, SphPresetForm sph_form = SphPresetForm::automatic);
 
 /// The solver the resolution describes (for SPH below sph_pair_below the pair,
 /// ExtrapolatedSphSolver: `sph` alone is its coarse run); SPH's warnings silenced.

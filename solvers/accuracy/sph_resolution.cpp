@@ -173,11 +173,15 @@ SphChoice choose_by_pilot(const DoiModel& model, double target_rms_error, const 
 }  // namespace
 
 SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error,
-                                const PilotProgress& progress) {
+                                const PilotProgress& progress, SphPresetForm form) {
   if (!(target_rms_error >= sph_pair_min_target && target_rms_error <= 0.5))
     throw_invalid("target_rms_error", target_rms_error,
                   "[1e-3, 0.5] for the SPH method (below 1e-3 the pairs it needs pass the largest the fit measured, "
                   "(4000, 8000))");
+  if (form == SphPresetForm::single && target_rms_error < sph_min_target)
+    throw_invalid("target_rms_error", target_rms_error,
+                  "[3e-3, 0.5] for one SPH run (below 3e-3 its part that does not fall with N, up to 1e-3, takes most "
+                  "of the target; a pair reaches 1e-3)");
   if (!(t_end > 0 && t_end <= 1000)) throw_invalid("t_end", t_end, "(0, 1000]");
   static_assert(sph_pair_below >= sph_min_target, "the single run is used only where its model holds");
   const auto single = [&] {
@@ -187,30 +191,34 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
       return sample_second_moments(solver, t_end);
     }, progress);
   };
-  if (target_rms_error >= sph_pair_below) return single();
   // Each level is the pair that would run at its N, multiples 1 and 2 (ExtrapolatedSphSolver):
   // a chain sharing runs (N₀·2^k at multiple 2^k) would give every pair the step counts of the
   // coarsest run's rounding, finer than the chosen pair's where the output interval bounds the
   // steps.
-  const auto pairs_start = std::chrono::steady_clock::now();
-  const auto pair_pilot_seconds = [&](std::chrono::steady_clock::time_point end) {
-    return std::chrono::duration<double>(end - pairs_start).count();
-  };
-  try {
+  const auto pairs = [&] {
     return choose_by_pilot(model, target_rms_error, {sph_pair_floor, sph_pair_max_pilot, true}, [&](std::size_t N) {
       ExtrapolatedSphSolver pair(model, sph_pair_preset_options(N));
       pair.set_on_warning({});
       return sample_second_moments(pair, t_end);
     }, progress);
+  };
+  if (form == SphPresetForm::single || (form == SphPresetForm::automatic && target_rms_error >= sph_pair_below))
+    return single();
+  if (form == SphPresetForm::pair) return pairs();
+  const auto pairs_start = std::chrono::steady_clock::now();
+  try {
+    return pairs();
   } catch (const InvalidArgument& e) {
     // From sph_min_target up the single run's model holds too, and on strongly ordered flows its
     // pilot, to N = 4000 with the run at up to 8000, reaches where the pairs' stops at (2000,
     // 4000): the strong mixed κ at 3e-3 is refused as a pair and met as one run (docs/accuracy.md).
-    if (target_rms_error < sph_min_target) throw;
-    if (progress) progress(std::string("sph pair refused (") + e.what() + "): one run instead");
-    const auto start = std::chrono::steady_clock::now();
+    if (target_rms_error < sph_min_target || (e.parameter() != "target_rms_error" && e.parameter() != "flow")) throw;
+    if (progress) progress("sph pairs refused (" + e.parameter() + "): one run instead");
+    const double pairs_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - pairs_start).count();
     SphChoice c = single();
-    c.pilot_seconds += pair_pilot_seconds(start);  // the pairs' pilot is part of the wait
+    c.pilot_seconds += pairs_seconds;  // the pairs' pilot is part of the wait
+    c.pairs_refused = true;
     return c;
   }
 }

@@ -13,7 +13,8 @@
 // d_j + d_{j+1} + … + e(finest) on run j's error (no rate assumed), beyond it at p, at most one
 // doubling past the finest pilot run. Below sph_pair_below the same pilot and plan run on pairs
 // (N, 2N) extrapolated in 1/N (ExtrapolatedSphSolver, sph_pair_preset_options), with the pair's
-// own floor, down to sph_pair_min_target.
+// own floor, down to sph_pair_min_target; from sph_min_target up, where the pairs' pilot refuses,
+// one run after all.
 #include <cstddef>
 #include <memory>
 
@@ -59,31 +60,37 @@ inline constexpr double sph_pair_neighbours = 200;
 inline constexpr double sph_pair_floor = 1e-4;
 /// Below sph_pair_below the preset runs pairs, down to this target.
 inline constexpr double sph_pair_min_target = 1e-3;
-/// Where the pair takes over from the single run: `compare --accuracy` end to end on five flows
-/// of the grid (docs/accuracy.md, "the presets end to end"), the single run is cheaper at 5e-3
-/// (8.8 s against 11.8 s in all) and the pair at 3e-3 (18.1 s against 26.1 s; 4.3× in shear).
+/// Where the pair takes over from the single run, between the two targets measured: `compare
+/// --accuracy` end to end on five flows of the grid (docs/accuracy.md, "the presets end to end"),
+/// the single run is cheaper at 5e-3 (8.8 s against 11.8 s in all) and the pair at 3e-3 (18.1 s
+/// against 26.1 s; 4.3× in shear).
 inline constexpr double sph_pair_below = 4e-3;
 /// The pair pilot's finest level (its runs go to twice it); the chosen pair is at most twice it.
 inline constexpr std::size_t sph_pair_max_pilot = 2000;
 
+enum class SphPresetForm { automatic, single, pair };
+
 struct SphChoice {
   SphOptions options;  // the run's, or with `pair` the coarse run's (ExtrapolatedSphSolver)
   bool pair = false;   // below sph_pair_below: the pair at N and 2N, extrapolated in 1/N
+  bool pairs_refused = false;  // automatic: one run after the pairs' pilot refused
   double predicted_rms_error = 0;  // the falling part's bound or extrapolation + sph_floor (≤ E/s)
   double rate = 0;                 // p, clamped
   std::size_t pilot_largest_N = 0; // the finest pilot run
   double pilot_seconds = 0;
 };
 
-/// With E ≥ sph_pair_below one run (`pair` false), below it a pair; from sph_min_target up, where
-/// the pair preset refuses the flow or the target, one run. InvalidArgument
+/// The form of the choice: `automatic`, one run from sph_pair_below up and a pair below it (from
+/// sph_min_target up, where the pairs' pilot refuses the flow or the target, one run after all);
+/// or the form asked for, where its model holds (one run: E ≥ sph_min_target; a pair: E ≥
+/// sph_pair_min_target), with no fallback. InvalidArgument
 /// ("target_rms_error") unless E is finite in [sph_pair_min_target, 0.5] and the N it needs is
 /// ≤ sph_max_particles (a pair: ≤ 2·sph_pair_max_pilot); ("t_end") unless t_end is finite in (0, 1000]; ("flow") if the
 /// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot/4 (pairs:
 /// sph_pair_max_pilot/4), or at a larger N than one that ran.
 /// `progress` hears of each pilot level as it ends.
 SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error,
-                                const PilotProgress& progress = {});
+                                const PilotProgress& progress = {}, SphPresetForm form = SphPresetForm::automatic);
 
 /// The solver the choice describes: an SphSolver, or with `pair` an ExtrapolatedSphSolver; its
 /// warnings silenced.
