@@ -120,9 +120,7 @@ int run_command(Options& o) {
     bar = std::make_unique<ProgressBar>(solver->time(), t_end);
     observers.add(bar.get());
     // A warning goes above the bar, on a line of its own.
-    const auto warn = [b = bar.get()](const std::string& message) { b->warn(message); };
-    if (auto* sph = dynamic_cast<SphSolver*>(solver.get())) sph->on_warning = warn;
-    if (auto* pair = dynamic_cast<ExtrapolatedSphSolver*>(solver.get())) pair->set_on_warning(warn);
+    set_sph_warnings(*solver, [b = bar.get()](const std::string& message) { b->warn(message); });
   }
 
   const auto start = std::chrono::steady_clock::now();
@@ -151,8 +149,7 @@ int run_command(Options& o) {
       summary.error += " (Give --checkpoint FILE to have the last good state written.)";
     }
   }
-  if (auto* sph = dynamic_cast<SphSolver*>(solver.get()); sph && bar) sph->on_warning = {};
-  if (auto* pair = dynamic_cast<ExtrapolatedSphSolver*>(solver.get()); pair && bar) pair->set_on_warning({});
+  if (bar) set_sph_warnings(*solver, {});
   bar.reset();
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // A failed pair's runs stand at different times, and their combination is no state of either.

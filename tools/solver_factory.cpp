@@ -239,7 +239,7 @@ std::unique_ptr<Solver> make_sph_solver_at(Options o, const DoiModel& model, dou
   } catch (const InvalidArgument& e) {
     throw UsageError{"option --" + e.parameter() + ": " + e.what() + " (at N = " + o.text("N", "") + ")"};
   }
-  dynamic_cast<SphSolver&>(*solver).on_warning = {};  // `pair` is not an option of the commands that call this
+  set_sph_warnings(*solver, {});
   return solver;
 }
 

@@ -137,6 +137,15 @@ py::array particle_view(py::object self, Field field) {
   return a;
 }
 
+/// An SPH run's warnings as Python RuntimeWarnings, or none with quiet.
+std::function<void(const std::string&)> warning_sink(bool quiet) {
+  if (quiet) return {};
+  return [](const std::string& message) {
+    py::gil_scoped_acquire gil;  // warnings come from inside advance_to
+    if (PyErr_WarnEx(PyExc_RuntimeWarning, message.c_str(), 1) < 0) throw py::error_already_set();
+  };
+}
+
 void bind_sph(py::module_& m) {
   using B = BoundSolver<SphSolver>;
   py::class_<B> c(m, "SPH",
@@ -152,14 +161,7 @@ void bind_sph(py::module_& m) {
                   "particles into new buffers), so copy what you keep: numpy.array(sph.x).");
   c.def(py::init([](double U, const Flow& flow, bool quiet, const py::kwargs& kw) {
           auto* b = new B(DoiModel{U, flow}, options_from<SphOptions>(kw));
-          if (quiet) {
-            b->solver.on_warning = {};
-          } else {
-            b->solver.on_warning = [](const std::string& message) {
-              py::gil_scoped_acquire gil;  // warnings come from inside advance_to
-              if (PyErr_WarnEx(PyExc_RuntimeWarning, message.c_str(), 1) < 0) throw py::error_already_set();
-            };
-          }
+          b->solver.on_warning = warning_sink(quiet);
           return b;
         }),
         py::kw_only(), py::arg("U") = 7.5, py::arg("flow") = Flow::elongation(2.0), py::arg("quiet") = false);
@@ -189,14 +191,7 @@ void bind_sph_pair(py::module_& m) {
           SphOptions o = options_from<SphOptions>(kw);
           if (!kw.contains("init")) o.init = "fibonacci";  // the only start a pair takes (as --pair)
           auto* b = new B(DoiModel{U, flow}, o);
-          if (quiet) {
-            b->solver.set_on_warning({});
-          } else {
-            b->solver.set_on_warning([](const std::string& message) {
-              py::gil_scoped_acquire gil;
-              if (PyErr_WarnEx(PyExc_RuntimeWarning, message.c_str(), 1) < 0) throw py::error_already_set();
-            });
-          }
+          b->solver.set_on_warning(warning_sink(quiet));
           return b;
         }),
         py::kw_only(), py::arg("U") = 7.5, py::arg("flow") = Flow::elongation(2.0), py::arg("quiet") = false);

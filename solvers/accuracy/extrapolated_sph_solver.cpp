@@ -74,4 +74,16 @@ void ExtrapolatedSphSolver::set_on_warning(const std::function<void(const std::s
   fine_.on_warning = prefixed(fine_.options().N);
 }
 
+bool set_sph_warnings(Solver& solver, const std::function<void(const std::string&)>& on_warning) {
+  if (auto* run = dynamic_cast<SphSolver*>(&solver)) {
+    run->on_warning = on_warning;
+    return true;
+  }
+  if (auto* pair = dynamic_cast<ExtrapolatedSphSolver*>(&solver)) {
+    pair->set_on_warning(on_warning);
+    return true;
+  }
+  return false;
+}
+
 }  // namespace kinsph

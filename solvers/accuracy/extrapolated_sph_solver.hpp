@@ -57,4 +57,8 @@ class ExtrapolatedSphSolver final : public Solver {
   SphSolver coarse_, fine_;
 };
 
+/// Where an SPH run's warnings go, for an SphSolver or a pair (empty: silenced); false, and nothing
+/// set, for another method. What a command that drives any Solver calls.
+bool set_sph_warnings(Solver& solver, const std::function<void(const std::string&)>& on_warning);
+
 }  // namespace kinsph

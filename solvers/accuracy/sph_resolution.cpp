@@ -40,14 +40,11 @@ SphOptions sph_pair_preset_options(std::size_t N) {
 }
 
 std::unique_ptr<Solver> make_sph_solver(const DoiModel& model, const SphChoice& choice) {
-  if (choice.pair) {
-    auto pair = std::make_unique<ExtrapolatedSphSolver>(model, choice.options);
-    pair->set_on_warning({});
-    return pair;
-  }
-  auto run = std::make_unique<SphSolver>(model, choice.options);
-  run->on_warning = {};
-  return run;
+  std::unique_ptr<Solver> solver;
+  if (choice.pair) solver = std::make_unique<ExtrapolatedSphSolver>(model, choice.options);
+  else solver = std::make_unique<SphSolver>(model, choice.options);
+  set_sph_warnings(*solver, {});
+  return solver;
 }
 
 double sph_finest_error(double last_difference, double rate) {
