@@ -53,19 +53,30 @@ double sph_finest_error(double last_difference, double rate) {
 
 namespace {
 
-// What differs between the single-run preset and the pair preset besides the levels' runs: the
-// part that does not fall with N, the pilot's cap and the configuration of the choice.
+// What differs between the single-run preset and the pair preset: the part that does not fall
+// with N, the pilot's cap, and whether a level (and the choice) is one run or a pair.
 struct PilotPlan {
   double floor;
   std::size_t max_pilot;
   bool pair;
 };
 
-// The pilot of docs/accuracy.md on levels N₀·2^k; `level(N)` is the trajectory at level N, run
-// in increasing N. Returns the choice with the level's configuration at the chosen N.
-template <class Level>
-SphChoice choose_by_pilot(const DoiModel& model, double target_rms_error, const PilotPlan& plan, Level run_level,
+SphChoice choice_at(std::size_t N, bool pair) {
+  SphChoice c;
+  c.options = pair ? sph_pair_preset_options(N) : sph_preset_options(N);
+  c.pair = pair;
+  return c;
+}
+
+// The pilot of docs/accuracy.md on levels N₀·2^k, each the configuration the choice would run at
+// that N (a pair's level: the pair as it runs, multiples 1 and 2; a chain sharing runs, N₀·2^k at
+// multiple 2^k, would give every pair the step counts of the coarsest run's rounding, finer than
+// the chosen pair's where the output interval bounds the steps).
+SphChoice choose_by_pilot(const DoiModel& model, double t_end, double target_rms_error, const PilotPlan& plan,
                           const PilotProgress& progress) {
+  const auto run_level = [&](std::size_t N) {
+    return sample_second_moments(*make_sph_solver(model, choice_at(N, plan.pair)), t_end);
+  };
   const auto start = std::chrono::steady_clock::now();
   // What is left for the part that falls with N.
   const double planned = target_rms_error / sph_safety - plan.floor;
@@ -128,9 +139,7 @@ SphChoice choose_by_pilot(const DoiModel& model, double target_rms_error, const 
     const double finest_error = sph_finest_error(differences.back(), rate);
     const double needed = static_cast<double>(finest) * std::pow(finest_error / planned, 1 / rate);
     const auto choice = [&](std::size_t N, double falling_part) {
-      SphChoice c;
-      c.options = plan.pair ? sph_pair_preset_options(N) : sph_preset_options(N);
-      c.pair = plan.pair;
+      SphChoice c = choice_at(N, plan.pair);
       c.rate = rate;
       c.predicted_rms_error = falling_part + plan.floor;
       c.pilot_largest_N = finest;
@@ -182,22 +191,10 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
   if (!(t_end > 0 && t_end <= 1000)) throw_invalid("t_end", t_end, "(0, 1000]");
   static_assert(sph_pair_below >= sph_min_target, "the single run is used only where its model holds");
   const auto single = [&] {
-    return choose_by_pilot(model, target_rms_error, {sph_floor, sph_max_pilot, false}, [&](std::size_t N) {
-      SphSolver solver(model, sph_preset_options(N));
-      solver.on_warning = {};
-      return sample_second_moments(solver, t_end);
-    }, progress);
+    return choose_by_pilot(model, t_end, target_rms_error, {sph_floor, sph_max_pilot, false}, progress);
   };
-  // Each level is the pair that would run at its N, multiples 1 and 2 (ExtrapolatedSphSolver):
-  // a chain sharing runs (N₀·2^k at multiple 2^k) would give every pair the step counts of the
-  // coarsest run's rounding, finer than the chosen pair's where the output interval bounds the
-  // steps.
   const auto pairs = [&] {
-    return choose_by_pilot(model, target_rms_error, {sph_pair_floor, sph_pair_max_pilot, true}, [&](std::size_t N) {
-      ExtrapolatedSphSolver pair(model, sph_pair_preset_options(N));
-      pair.set_on_warning({});
-      return sample_second_moments(pair, t_end);
-    }, progress);
+    return choose_by_pilot(model, t_end, target_rms_error, {sph_pair_floor, sph_pair_max_pilot, true}, progress);
   };
   if (form == SphPresetForm::single || (form == SphPresetForm::automatic && target_rms_error >= sph_pair_below))
     return single();
