@@ -10,15 +10,16 @@
 //
 // Per candidate (pass 1): 4 loads, u·u_j (AVX2, AVX-512: 1 mul, 2 FMA, in two different orders;
 // SSE2: 3 mul, 2 add — search/pair_predicate.hpp), |·| and a compare against cos(2h_j) — the
-// mask — then a branch-free compaction of the kept slots (AVX-512: one register compress per 8;
-// AVX2: one vpermd per 4 through a 16-entry permutation table; both: masked loads for a range's
-// last vector, four vectors per loop test; and the particle sums take queries in groups of
-// pair_sums::group_size store neighbours, so the 4 loads of a candidate serve the whole group's
-// support tests, and one compaction keeps the union of the group's pairs, each slot tagged with
-// the queries it belongs to).
+// mask — then a compaction of the kept lanes (AVX-512: register compresses; AVX2: vpermd
+// through a 16-entry permutation table; both: masked loads for a range's last vector, four
+// vectors per loop test). A query alone (AVX-512, AVX2) left-packs the kept candidates' positions
+// and {1/h_j, w_j} themselves into pass 2's arrays, and skips a vector that keeps nothing; the
+// particle sums take queries in groups of pair_sums::group_size store neighbours, so the 4 loads
+// of a candidate serve the whole group's support tests, and one compaction keeps the union of
+// the group's slots, each tagged with the queries it belongs to; SSE2 and NEON keep slots too.
 // Per kept pair (pass 2, full vectors; on the group path over the group's union, the other
-// queries' lanes weighted 0): 5 gathered loads ({1/h_j, w_j} side by side; on the group path
-// once per group, not per query), u·u_j again for the sign fold (3 FMA, 2 bit ops),
+// queries' lanes weighted 0): 5 loads, gathered by slot where pass 1 kept slots ({1/h_j, w_j}
+// side by side; on the group path once per group, not per query), u·u_j again for the sign fold (3 FMA, 2 bit ops),
 // chord (3 FMA + 3 FMA); cusp/spline: θ/h from c and c² (the degree-19 polynomial of
 // fast_math.hpp in c², AVX-512 and SSE2 by Estrin, ≈ 24 FMA/mul on a chain 5 deep; AVX2 by Horner
 // in c⁴, 19 FMA on a chain 10 deep, for its 16 registers; beside √c²), sin θ =
@@ -170,19 +171,7 @@ struct Accumulators {
 }
 #endif
 
-/// Append the slots j + l of the lanes l set in `keep` to idx[count...] (branch-free; may write
-/// up to `lanes` entries past the new count, which the buffers leave room for).
-#if KINSPH_PAIR_LANES == 8
-// AVX-512 takes the mask register itself (its support test compares straight into one).
-[[gnu::always_inline]] inline void compact(__mmask8 keep, std::size_t j, std::int64_t* idx, std::size_t& count) noexcept {
-  const __m512i slots = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(j)),
-                                         _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0));
-  // Compress in a register, then a plain store: the memory form of vpcompressq is microcoded
-  // and slow on AMD Zen 4/5.
-  _mm512_storeu_si512(idx + count, _mm512_maskz_compress_epi64(keep, slots));
-  count += static_cast<std::size_t>(__builtin_popcount(keep));
-}
-#elif KINSPH_PAIR_LANES == 4
+#if KINSPH_PAIR_LANES == 4
 // AVX2 has no compress instruction: a table of the 16 permutations (one per 4-lane mask) that
 // move the kept 64-bit lanes to the front, as pairs of 32-bit lanes for vpermd, then one plain
 // store. (The lane-by-lane form, one store and one dependent count update per lane, cost more
@@ -192,17 +181,28 @@ struct LeftPackTable {
   alignas(32) std::int32_t perm[16][8];
   std::uint8_t kept[16];
 };
-inline constexpr LeftPackTable left_pack = [] {
+/// The table for lanes that hold slots j + order[l] (order: a permutation of 0…3) in lane l.
+constexpr LeftPackTable make_left_pack(const int (&order)[4]) {
   LeftPackTable t{};
   for (unsigned m = 0; m < 16; ++m) {
     int out = 0;
-    for (int l = 0; l < 4; ++l)
-      if ((m >> l) & 1u) t.perm[m][2 * out] = 2 * l, t.perm[m][2 * out + 1] = 2 * l + 1, ++out;
+    for (int slot = 0; slot < 4; ++slot) {
+      if (!((m >> slot) & 1u)) continue;
+      int l = 0;
+      while (order[l] != slot) ++l;
+      t.perm[m][2 * out] = 2 * l, t.perm[m][2 * out + 1] = 2 * l + 1, ++out;
+    }
     t.kept[m] = static_cast<std::uint8_t>(out);
     for (; out < 4; ++out) t.perm[m][2 * out] = 0, t.perm[m][2 * out + 1] = 1;  // beyond the count: unread
   }
   return t;
-}();
+}
+inline constexpr int in_order[4] = {0, 1, 2, 3};
+inline constexpr LeftPackTable left_pack = make_left_pack(in_order);
+// The {1/h_j, w_j} pairs of 4 slots, loaded as two vectors and split by unpacklo/unpackhi, hold
+// the slots in the order 0, 2, 1, 3: this table left-packs them in slot order all the same.
+inline constexpr int unpacked_order[4] = {0, 2, 1, 3};
+inline constexpr LeftPackTable left_pack_unpacked = make_left_pack(unpacked_order);
 inline unsigned lane_bits(Mask m) noexcept {
   return static_cast<unsigned>(_mm256_movemask_pd(reinterpret_cast<__m256d>(m)));
 }
@@ -215,10 +215,9 @@ inline Mask first_slots(std::size_t j) noexcept { return Mask{0, 1, 2, 3} + stat
                       _mm256_permutevar8x32_epi32(reinterpret_cast<__m256i>(slots), perm));
   count += left_pack.kept[bits];
 }
-[[gnu::always_inline]] inline void compact(Mask keep, std::size_t j, std::int64_t* idx, std::size_t& count) noexcept {
-  compact_slots(keep, first_slots(j), idx, count);
-}
-#else
+#elif KINSPH_PAIR_LANES == 2
+/// Append the slots j + l of the lanes l set in `keep` to idx[count...] (branch-free; may write
+/// up to `lanes` entries past the new count, which the buffers leave room for).
 [[gnu::always_inline]] inline void compact(Mask keep, std::size_t j, std::int64_t* idx, std::size_t& count) noexcept {
 #if defined(__aarch64__)
   // NEON has no movemask: the lanes of a mask are 0 or all ones, so bit 0 of each is the flag.
@@ -294,20 +293,18 @@ inline constexpr std::int64_t query_tag(std::size_t q) noexcept { return std::in
 inline constexpr std::int64_t slot_bits = query_tag(group_size - 1) - 1;
 static_assert(group_size >= 2 && group_size <= 8, "one tag bit per query, below bit 63; slots keep 55 bits or more");
 
-/// The kept pairs of a query awaiting pass 2: their slots, and the gathered source arrays. Room
-/// for `batch` plus five vectors: up to four appends between flush tests once the count is just
-/// under `batch`, each of which may write a whole vector past it (and the zero padding after the
-/// last partial vector).
+/// The kept pairs of a query or group awaiting pass 2: their slots, and the gathered source
+/// arrays. Room for `batch` plus five vectors: up to four appends between flush tests once the
+/// count is just under `batch`, each of which may write a whole vector past it (and the zero
+/// padding after the last partial vector). The count lives in filter_ranges' local variable while
+/// pass 1 runs: as a member it was stored and reloaded on every vector, since the compaction's
+/// vector store may alias it.
 struct KeptBuffer {
   static constexpr std::size_t capacity = batch + 5 * lanes;
   alignas(64) std::int64_t idx[capacity];
   alignas(64) double x[capacity], y[capacity], z[capacity], inv[capacity], w[capacity];
   std::size_t count = 0;
 
-  template <class Keep>
-  [[gnu::always_inline]] void append(Keep keep, std::size_t j) noexcept {
-    compact(keep, j, idx, count);
-  }
   /// Gathers the sources of idx[from, to) into the arrays.
   [[gnu::always_inline]] void gather(const Sources& src, std::size_t from, std::size_t to) noexcept {
     for (std::size_t k = from; k < to; ++k) {
@@ -316,20 +313,27 @@ struct KeptBuffer {
       inv[k] = src.scale_weight[2 * s], w[k] = src.scale_weight[2 * s + 1];
     }
   }
-  /// Gathers all `count` kept sources and pads them to whole vectors: zero positions, weights and
-  /// slots (untagged) in the last vector's empty lanes, which then add nothing. The buffers have
-  /// room past any final count, so one zero vector per array does it (no memset). Returns the
-  /// padded count.
-  [[gnu::always_inline]] std::size_t gather_padded(const Sources& src) noexcept {
-    gather(src, 0, count);
+  /// Zero positions, weights and slots (untagged) in the last vector's empty lanes, which then add
+  /// nothing. The buffers have room past any final count, so one zero vector per array does it
+  /// (no memset). Returns the padded count.
+  [[gnu::always_inline]] std::size_t pad() noexcept {
     const Vec zero{};
     for (double* a : {x, y, z, inv, w}) __builtin_memcpy(a + count, &zero, sizeof zero);
     __builtin_memcpy(idx + count, &zero, sizeof zero);
     return (count + lanes - 1) / lanes * lanes;
   }
-  [[gnu::always_inline]] void move_tail(std::size_t from) noexcept {
-    for (std::size_t k = from; k < count; ++k) idx[k - from] = idx[k];
-    count -= from;
+  /// Gathers all `count` kept sources and pads them to whole vectors.
+  [[gnu::always_inline]] std::size_t gather_padded(const Sources& src) noexcept {
+    gather(src, 0, count);
+    return pad();
+  }
+  /// Moves entries [from, count) to the front: the slots, and with `sources` the source arrays too.
+  [[gnu::always_inline]] void move_tail(std::size_t from, std::size_t& n, bool sources) noexcept {
+    for (std::size_t k = from; k < n; ++k) idx[k - from] = idx[k];
+    if (sources)
+      for (double* a : {x, y, z, inv, w})
+        for (std::size_t k = from; k < n; ++k) a[k - from] = a[k];
+    n -= from;
   }
 };
 
@@ -346,9 +350,30 @@ template <bool Gradient>
   }
 }
 
+#if KINSPH_PAIR_LANES == 8
+// The {1/h_j, w_j} pairs of 8 slots are two vectors; a range's last vector of live lanes `live`
+// (always the low ones) reads the pairs of live slots: lane bits l → pair bits 2l, 2l + 1.
+struct SpreadTable {
+  std::uint8_t pair_bits[16];
+};
+inline constexpr SpreadTable spread = [] {
+  SpreadTable t{};
+  for (unsigned m = 0; m < 16; ++m)
+    for (unsigned l = 0; l < 4; ++l)
+      if ((m >> l) & 1u) t.pair_bits[m] = static_cast<std::uint8_t>(t.pair_bits[m] | (3u << (2 * l)));
+  return t;
+}();
+#endif
+
 /// One query's side of the sums: its kept buffer, its lane accumulators and pass 2.
+/// On AVX-512 and AVX2 pass 1 left-packs the kept candidates' positions and {1/h_j, w_j} straight
+/// into the arrays pass 2 reads (positions from the registers of the support test, the pairs from
+/// two loads and a split): no slot list and no gather, which had taken 28 % of a single query's
+/// time on AVX-512 (perf, cusp, N = 10⁴). SSE2 and NEON store slots and gather (2 lanes: pass 2
+/// dominates there).
 template <class Shape, bool Gradient>
 struct QuerySums {
+  static constexpr bool compacts_sources = lanes >= 4;
   Vec ux{}, uy{}, uz{};
   KeptBuffer buf;
   Accumulators acc;
@@ -364,29 +389,68 @@ struct QuerySums {
       kept_step<Shape, Gradient>(buf.x + k, buf.y + k, buf.z + k, buf.inv + k, load(buf.w + k), ux, uy, uz, a);
     acc = a;
   }
-  [[gnu::always_inline]] void flush_if_full(const Sources& src) noexcept {
-    if (buf.count < batch) return;
-    const std::size_t full = buf.count / lanes * lanes;
-    buf.gather(src, 0, full);
+  [[gnu::always_inline]] void flush_if_full(const Sources& src, std::size_t& count) noexcept {
+    if (count < batch) return;
+    const std::size_t full = count / lanes * lanes;
+    if constexpr (!compacts_sources) buf.gather(src, 0, full);
     evaluate(full);
     kept += full;
-    buf.move_tail(full);
+    buf.move_tail(full, count, compacts_sources);
   }
   /// The last partial vector (padding lanes carry weight 0 and a finite position, and add
   /// nothing), then the lanes summed once, in a fixed order.
   [[gnu::always_inline]] void finish(const Sources& src, Sums& out) noexcept {
-    evaluate(buf.gather_padded(src));
+    evaluate(compacts_sources ? buf.pad() : buf.gather_padded(src));
     kept += buf.count;
     add_lanes<Gradient>(acc, kept, out);
   }
 #if KINSPH_PAIR_LANES == 8
-  /// Pass 1 for one vector of candidates (positions, cos 2h_j; filter_ranges loads them).
-  [[gnu::always_inline]] void test(std::size_t j, __m512d x, __m512d y, __m512d z, __m512d cs) noexcept {
-    buf.append(support_keep(ux, uy, uz, x, y, z, cs), j);
+  /// Pass 1 for one vector of candidates (positions, cos 2h_j; filter_ranges loads them, `live`
+  /// the lanes inside the range).
+  [[gnu::always_inline]] void test(const Sources& src, std::size_t j, __m512d x, __m512d y, __m512d z, __m512d cs,
+                                   __mmask8 live, std::size_t& count) noexcept {
+    const __mmask8 keep = support_keep(ux, uy, uz, x, y, z, cs);
+    if (keep == 0) return;
+    const double* sw = src.scale_weight + 2 * j;
+    const __m512d lo = _mm512_maskz_loadu_pd(spread.pair_bits[live & 15u], sw);
+    const __m512d hi = _mm512_maskz_loadu_pd(spread.pair_bits[live >> 4], sw + lanes);
+    const __m512i even = _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0), odd = _mm512_set_epi64(15, 13, 11, 9, 7, 5, 3, 1);
+    // Compress in registers, then plain stores: the memory form of vcompresspd is microcoded and
+    // slow on AMD Zen 4/5.
+    _mm512_storeu_pd(buf.x + count, _mm512_maskz_compress_pd(keep, x));
+    _mm512_storeu_pd(buf.y + count, _mm512_maskz_compress_pd(keep, y));
+    _mm512_storeu_pd(buf.z + count, _mm512_maskz_compress_pd(keep, z));
+    _mm512_storeu_pd(buf.inv + count, _mm512_maskz_compress_pd(keep, _mm512_permutex2var_pd(lo, even, hi)));
+    _mm512_storeu_pd(buf.w + count, _mm512_maskz_compress_pd(keep, _mm512_permutex2var_pd(lo, odd, hi)));
+    count += static_cast<std::size_t>(__builtin_popcount(keep));
   }
 #elif KINSPH_PAIR_LANES == 4
-  [[gnu::always_inline]] void test(std::size_t j, Vec x, Vec y, Vec z, Vec cs) noexcept {
-    buf.append(support_of(x, y, z, cs, ux, uy, uz), j);
+  /// `left`: the candidates left in the range from j (≥ lanes: a full vector).
+  [[gnu::always_inline]] void test(const Sources& src, std::size_t j, Vec x, Vec y, Vec z, Vec cs, std::size_t left,
+                                   std::size_t& count) noexcept {
+    const unsigned bits = lane_bits(support_of(x, y, z, cs, ux, uy, uz));
+    if (bits == 0) return;
+    const double* sw = src.scale_weight + 2 * j;
+    __m256d lo, hi;
+    if (left >= lanes) {
+      lo = _mm256_loadu_pd(sw), hi = _mm256_loadu_pd(sw + lanes);
+    } else {
+      const auto n = static_cast<long long>(left);
+      lo = _mm256_maskload_pd(sw, reinterpret_cast<__m256i>(Mask{0, 0, 1, 1} < n));
+      hi = _mm256_maskload_pd(sw + lanes, reinterpret_cast<__m256i>(Mask{2, 2, 3, 3} < n));
+    }
+    const __m256i perm = _mm256_load_si256(reinterpret_cast<const __m256i*>(left_pack.perm[bits]));
+    const __m256i perm_pairs = _mm256_load_si256(reinterpret_cast<const __m256i*>(left_pack_unpacked.perm[bits]));
+    auto pack = [&](double* to, __m256d v, __m256i p) {
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(to + count),
+                          _mm256_permutevar8x32_epi32(_mm256_castpd_si256(v), p));
+    };
+    pack(buf.x, reinterpret_cast<__m256d>(x), perm);
+    pack(buf.y, reinterpret_cast<__m256d>(y), perm);
+    pack(buf.z, reinterpret_cast<__m256d>(z), perm);
+    pack(buf.inv, _mm256_unpacklo_pd(lo, hi), perm_pairs);  // {s0, s2, s1, s3}
+    pack(buf.w, _mm256_unpackhi_pd(lo, hi), perm_pairs);
+    count += left_pack.kept[bits];
   }
 #endif
 };
@@ -413,7 +477,8 @@ struct QueryGroupSums {
   }
 
 #if KINSPH_PAIR_LANES == 8
-  [[gnu::always_inline]] void test(std::size_t j, __m512d x, __m512d y, __m512d z, __m512d cs) noexcept {
+  [[gnu::always_inline]] void test(const Sources&, std::size_t j, __m512d x, __m512d y, __m512d z, __m512d cs,
+                                   __mmask8, std::size_t& count) noexcept {
     __m512i tagged = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(j)), _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0));
     __mmask8 keep = 0;
     for (std::size_t q = 0; q < Q; ++q) {
@@ -421,8 +486,8 @@ struct QueryGroupSums {
       tagged = _mm512_mask_or_epi64(tagged, k, tagged, _mm512_set1_epi64(query_tag(q)));
       keep = _kor_mask8(keep, k);
     }
-    _mm512_storeu_si512(buf.idx + buf.count, _mm512_maskz_compress_epi64(keep, tagged));
-    buf.count += static_cast<std::size_t>(__builtin_popcount(keep));
+    _mm512_storeu_si512(buf.idx + count, _mm512_maskz_compress_epi64(keep, tagged));
+    count += static_cast<std::size_t>(__builtin_popcount(keep));
   }
   /// The weights of query `tag`'s own lanes of buf[k, k + lanes), 0 in the others; counts them.
   [[gnu::always_inline]] Vec own_weights(std::size_t k, std::int64_t tag, std::size_t& count) const noexcept {
@@ -433,14 +498,15 @@ struct QueryGroupSums {
 #else
   // AVX2: the masks are vectors, the tags ORed into the slots by lane, and the union of the
   // group's kept lanes left-packed through the permutation table.
-  [[gnu::always_inline]] void test(std::size_t j, Vec x, Vec y, Vec z, Vec cs) noexcept {
+  [[gnu::always_inline]] void test(const Sources&, std::size_t j, Vec x, Vec y, Vec z, Vec cs, std::size_t,
+                                   std::size_t& count) noexcept {
     Mask tagged = first_slots(j), keep{};
     for (std::size_t q = 0; q < Q; ++q) {
       const Mask k = support_of(x, y, z, cs, qx[q], qy[q], qz[q]);
       tagged |= k & query_tag(q);
       keep |= k;
     }
-    compact_slots(keep, tagged, buf.idx, buf.count);
+    compact_slots(keep, tagged, buf.idx, count);
   }
   [[gnu::always_inline]] Vec own_weights(std::size_t k, std::int64_t tag, std::size_t& count) const noexcept {
     Mask slots;
@@ -463,12 +529,12 @@ struct QueryGroupSums {
       kept[q] += mine_count;
     }
   }
-  [[gnu::always_inline]] void flush_if_full(const Sources& src) noexcept {
-    if (buf.count < batch) return;
-    const std::size_t full = buf.count / lanes * lanes;
+  [[gnu::always_inline]] void flush_if_full(const Sources& src, std::size_t& count) noexcept {
+    if (count < batch) return;
+    const std::size_t full = count / lanes * lanes;
     buf.gather(src, 0, full);
     evaluate(full);
-    buf.move_tail(full);
+    buf.move_tail(full, count, false);
   }
   [[gnu::always_inline]] void finish(const Sources& src, Sums* out) noexcept {
     evaluate(buf.gather_padded(src));  // the padding's untagged slots are no query's
@@ -483,6 +549,7 @@ struct QueryGroupSums {
 template <class Sink>
 [[gnu::always_inline]] inline void filter_ranges(const Sources& src, const SlotRange* ranges, std::size_t range_count,
                                                  Sink& sums) noexcept {
+  std::size_t count = sums.buf.count;
 #if KINSPH_PAIR_LANES == 8
   // AVX-512: one loop per range, the last vector's missing lanes masked off at the load (masked
   // loads cost what plain ones do and never fault), so a range costs one loop exit and no
@@ -494,7 +561,7 @@ template <class Sink>
       const __m512d x = _mm512_maskz_loadu_pd(live, src.x + j), y = _mm512_maskz_loadu_pd(live, src.y + j),
                     z = _mm512_maskz_loadu_pd(live, src.z + j);
       const __m512d cs = _mm512_mask_loadu_pd(two, live, src.cos_support + j);
-      sums.test(j, x, y, z, cs);
+      sums.test(src, j, x, y, z, cs, live, count);
     };
     std::size_t j = ranges[r].begin;
     for (; j + 4 * lanes <= end; j += 4 * lanes) {  // four vectors per flush test
@@ -502,12 +569,12 @@ template <class Sink>
       test(j + lanes, 0xFF);
       test(j + 2 * lanes, 0xFF);
       test(j + 3 * lanes, 0xFF);
-      sums.flush_if_full(src);
+      sums.flush_if_full(src, count);
     }
     for (; j < end; j += lanes) {
       const std::size_t left = end - j;
       test(j, static_cast<__mmask8>(left >= lanes ? 0xFFu : (1u << left) - 1u));
-      sums.flush_if_full(src);
+      sums.flush_if_full(src, count);
     }
   }
 #elif KINSPH_PAIR_LANES == 4
@@ -516,7 +583,7 @@ template <class Sink>
   for (std::size_t r = 0; r < range_count; ++r) {
     const std::size_t end = ranges[r].end;
     auto test = [&](std::size_t j) {
-      sums.test(j, load(src.x + j), load(src.y + j), load(src.z + j), load(src.cos_support + j));
+      sums.test(src, j, load(src.x + j), load(src.y + j), load(src.z + j), load(src.cos_support + j), lanes, count);
     };
     std::size_t j = ranges[r].begin;
     for (; j + 4 * lanes <= end; j += 4 * lanes) {  // four vectors per flush test
@@ -524,13 +591,13 @@ template <class Sink>
       test(j + lanes);
       test(j + 2 * lanes);
       test(j + 3 * lanes);
-      sums.flush_if_full(src);
+      sums.flush_if_full(src, count);
     }
     for (; j < end; j += lanes) {
       const auto live = reinterpret_cast<__m256i>(Mask{0, 1, 2, 3} < static_cast<long long>(end - j));
       auto masked = [&](const double* p) { return reinterpret_cast<Vec>(_mm256_maskload_pd(p + j, live)); };
-      sums.test(j, masked(src.x), masked(src.y), masked(src.z), masked(src.cos_support));
-      sums.flush_if_full(src);
+      sums.test(src, j, masked(src.x), masked(src.y), masked(src.z), masked(src.cos_support), end - j, count);
+      sums.flush_if_full(src, count);
     }
   }
 #else
@@ -539,8 +606,9 @@ template <class Sink>
     const std::size_t end = ranges[r].end;
     std::size_t j = ranges[r].begin;
     for (; j + lanes <= end; j += lanes) {
-      qs.buf.append(support_mask(src.x + j, src.y + j, src.z + j, src.cos_support + j, qs.ux, qs.uy, qs.uz), j);
-      qs.flush_if_full(src);
+      compact(support_mask(src.x + j, src.y + j, src.z + j, src.cos_support + j, qs.ux, qs.uy, qs.uz), j, qs.buf.idx,
+              count);
+      qs.flush_if_full(src, count);
     }
     if (j < end) {
       // The remainder: lanes past the range never pass (cos_support = 2 > |d|), with the same
@@ -553,11 +621,12 @@ template <class Sink>
         pz[l] = real ? src.z[j + l] : 0.0;
         pcs[l] = real ? src.cos_support[j + l] : 2.0;
       }
-      qs.buf.append(support_mask(px, py, pz, pcs, qs.ux, qs.uy, qs.uz), j);
-      qs.flush_if_full(src);
+      compact(support_mask(px, py, pz, pcs, qs.ux, qs.uy, qs.uz), j, qs.buf.idx, count);
+      qs.flush_if_full(src, count);
     }
   }
 #endif
+  sums.buf.count = count;
 }
 
 template <class Shape, bool Gradient>
