@@ -140,6 +140,17 @@ TEST_CASE("what a pair cannot do is refused before anything runs, naming the opt
     CHECK(r.err.find("option " + option) != std::string::npos);
     CHECK(kinsph_test::count_lines(r.err) == 1);
   }
+  // From 3e-3 one run's model holds: there the one-run outputs take that form instead of a refusal,
+  // and say so.
+  std::filesystem::remove_all(kScratch + "/vtk1");
+  const auto one = run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.3 --accuracy 3e-3 --vtk " + kScratch +
+                       "/vtk1 --summary " + kScratch + "/s.json");
+  INFO(one.err);
+  REQUIRE(one.status == 0);
+  CHECK(one.err.find("--vtk works on one SPH run's particles") != std::string::npos);
+  CHECK_FALSE(summary().contains("N_fine"));
+  CHECK(summary()["parameters"]["pair"] == "false");
+  CHECK(std::filesystem::exists(kScratch + "/vtk1/particles_0000.vtk"));
   // "Before anything runs": on the strong mixed κ the pilot itself refuses 1e-3 (naming --accuracy),
   // so a refusal naming the other option can only have come first.
   const std::string strong = "run --method sph --flow custom --kappa=-4,6,0,-3,-2,8,0,-9,6 --U 5 --t-end 2 --quiet ";

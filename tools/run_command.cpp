@@ -52,6 +52,7 @@ int run_command(Options& o) {
   const auto restart = load_restart(o);  // the checkpoint's parameters become the options
   const std::string method = o.choice("method", "sph", {"sph", "spectral", "bd", "closure"});
   apply_defaults(o, method);
+  one_run_for_particle_outputs(o, method);
   refuse_for_pair(o, method);
   if ((o.given("checkpoint") || restart) && method != "sph")
     throw UsageError{"option --checkpoint/--restart: not available for --method " + method + " (allowed: --method sph)"};

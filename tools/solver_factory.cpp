@@ -73,6 +73,21 @@ bool runs_pair(const Options& o, const std::string& method) {
   return o.given("accuracy") && o.real("accuracy", 1.0) < sph_pair_below;
 }
 
+void one_run_for_particle_outputs(Options& o, const std::string& method) {
+  if (method != "sph" || o.given("pair") || !o.given("accuracy")) return;
+  const double target = o.real("accuracy", 1.0);
+  if (!(target >= sph_min_target && target < sph_pair_below)) return;
+  for (const char* one_run : {"vtk", "checkpoint", "restart"})
+    if (o.given(one_run)) {
+      o.set("pair", "false");
+      if (!o.flag("quiet"))
+        std::fprintf(stderr, "kinsph: --%s works on one SPH run's particles: --accuracy %s takes its one-run form "
+                             "(pair = false), whose model holds from %g\n",
+                     one_run, o.text("accuracy", "").c_str(), sph_min_target);
+      return;
+    }
+}
+
 void refuse_for_pair(const Options& o, const std::string& method) {
   if (!runs_pair(o, method)) return;
   const std::string why = o.given("pair") ? "--pair" : "--pair (the --accuracy preset's form below 4e-3)";
@@ -80,7 +95,7 @@ void refuse_for_pair(const Options& o, const std::string& method) {
     if (o.given(one_run))
       throw UsageError{std::string("option --") + one_run + ": works on one SPH run's particles, and " + why +
                        " runs two (allowed " +
-                       (o.given("pair") ? "without --pair" : "with --accuracy >= 4e-3, or >= 3e-3 and pair = false in a --config file: one run") + ")"};
+                       (o.given("pair") ? "without --pair" : "with --accuracy >= 3e-3: one run") + ")"};
   const std::string init = o.text("init", "fibonacci");
   if (o.given("init") && init != "fibonacci")
     throw UsageError{"option --init: value '" + init + "' is not allowed with " + why +
