@@ -125,15 +125,14 @@ TEST_CASE("what a pair cannot do is refused before anything runs, naming the opt
   // run's error model. The pilot takes seconds at t = 10; these answer at once.
   const std::string base = "run --method sph --flow shear --U 4 --Pe 1 --t-end 10 --quiet ";
   std::filesystem::create_directories(kScratch);
-  std::ofstream(kScratch + "/no_pair.toml") << "pair = false\n";  // a flag is false only in a config file
   for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
            {"--accuracy 2e-3 --vtk " + kScratch + "/vtk", "--vtk"},
            {"--accuracy 2e-3 --checkpoint " + kScratch + "/c.ckpt", "--checkpoint"},
            {"--pair --checkpoint " + kScratch + "/c.ckpt", "--checkpoint"},
            {"--pair --init isotropic", "--init"},
            {"--accuracy 1e-3 --init nematic-z", "--init"},
-           // pair = false asks for one run, whose model starts at 3e-3.
-           {"--accuracy 2e-3 --config " + kScratch + "/no_pair.toml", "--accuracy"}}) {
+           // --pair=false asks for one run, whose model starts at 3e-3 (a config file's pair = false too).
+           {"--accuracy 2e-3 --pair=false", "--accuracy"}}) {
     const auto r = run(base + args);
     INFO(args << ": " << r.err);
     CHECK(r.status == 2);
