@@ -232,7 +232,7 @@ inline Mask first_slots(std::size_t j) noexcept { return Mask{0, 1, 2, 3} + stat
 }
 #endif
 
-/// The full kernel evaluation for one vector of kept pairs (contiguous, gathered buffers).
+/// The full kernel evaluation for one vector of kept pairs (contiguous buffers, packed or gathered).
 /// `weight` is w_j, or 0 in lanes that are not this query's pairs (padding, the group path's
 /// pairs of the other queries), which then add nothing.
 template <class Shape, bool Gradient>
@@ -280,9 +280,10 @@ template <class Shape, bool Gradient>
 }
 
 // Candidates are taken in batches across all of a query's ranges: pass 1 tests the support of
-// every candidate (3 FMA and a compare) and appends the kept slots to one buffer; when it holds
-// `batch` slots, pass 2 gathers those sources into contiguous buffers and evaluates the kernel
-// there, in full vectors. A cell-list query visits dozens of short ranges (a few cells each,
+// every candidate (3 FMA and a compare) and appends the kept candidates to one buffer (a query
+// alone on AVX-512 and AVX2: their sources themselves; otherwise their slots); when it holds
+// `batch`, pass 2 gathers the slots' sources where it has slots and evaluates the kernel over
+// the contiguous buffers, in full vectors. A cell-list query visits dozens of short ranges (a few cells each,
 // 10–50 candidates, a third of them kept), so taking ranges one by one would spend most of pass 2
 // on padding lanes and on per-range horizontal sums; here a query pads at most one vector and
 // sums its lanes once. The order of the pairs is fixed by the ranges, not by the thread.
@@ -293,8 +294,8 @@ inline constexpr std::int64_t query_tag(std::size_t q) noexcept { return std::in
 inline constexpr std::int64_t slot_bits = query_tag(group_size - 1) - 1;
 static_assert(group_size >= 2 && group_size <= 8, "one tag bit per query, below bit 63; slots keep 55 bits or more");
 
-/// The kept pairs of a query or group awaiting pass 2: their slots, and the gathered source
-/// arrays. Room for `batch` plus five vectors: up to four appends between flush tests once the
+/// The kept pairs of a query or group awaiting pass 2: their slots (where pass 1 keeps slots), and
+/// the source arrays pass 2 reads. Room for `batch` plus five vectors: up to four appends between flush tests once the
 /// count is just under `batch`, each of which may write a whole vector past it (and the zero
 /// padding after the last partial vector). The count lives in filter_ranges' local variable while
 /// pass 1 runs: as a member it was stored and reloaded on every vector, since the compaction's
@@ -327,10 +328,12 @@ struct KeptBuffer {
     gather(src, 0, count);
     return pad();
   }
-  /// Moves entries [from, count) to the front: the slots, and with `sources` the source arrays too.
+  /// Moves entries [from, count) to the front: the slots, or with `sources` (pass 1 packed the
+  /// sources, and wrote no slots) the source arrays.
   [[gnu::always_inline]] void move_tail(std::size_t from, std::size_t& n, bool sources) noexcept {
-    for (std::size_t k = from; k < n; ++k) idx[k - from] = idx[k];
-    if (sources)
+    if (!sources)
+      for (std::size_t k = from; k < n; ++k) idx[k - from] = idx[k];
+    else
       for (double* a : {x, y, z, inv, w})
         for (std::size_t k = from; k < n; ++k) a[k - from] = a[k];
     n -= from;
@@ -462,7 +465,7 @@ struct QuerySums {
 /// Store neighbours' supports overlap, but not wholly: the union of 8 holds 1.31–1.36× their
 /// own pairs (Watson κ = 50, N = 10³–10⁵; of 2: 1.10×), so pass 2 evaluates that many more lanes.
 /// In exchange each candidate vector is loaded, tested and compacted once for the group, and
-/// each shared source gathered once instead of once per query (the gather was a quarter of the
+/// each shared source gathered once instead of once per query (the gather had been a quarter of the
 /// pass for single queries); measured, groups of 8 beat pairs by ≈ 15–20 % (docs/benchmarks.md).
 /// Each query's pairs are summed in the union's order, a function of the index alone.
 template <class Shape, bool Gradient, std::size_t Q>
@@ -543,7 +546,7 @@ struct QueryGroupSums {
 };
 #endif
 
-/// Pass 1 over a query's candidate ranges: the support test of every candidate, the kept slots
+/// Pass 1 over a query's candidate ranges: the support test of every candidate, the kept ones
 /// appended to `sums`' buffer (QuerySums, or on AVX-512 and AVX2 QueryGroupSums for a group),
 /// which runs pass 2 whenever that buffer is full.
 template <class Sink>

@@ -139,17 +139,6 @@ TEST_CASE("what a pair cannot do is refused before anything runs, naming the opt
     CHECK(r.err.find("option " + option) != std::string::npos);
     CHECK(kinsph_test::count_lines(r.err) == 1);
   }
-  // From 3e-3 one run's model holds: there the one-run outputs take that form instead of a refusal,
-  // and say so.
-  std::filesystem::remove_all(kScratch + "/vtk1");
-  const auto one = run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.3 --accuracy 3e-3 --vtk " + kScratch +
-                       "/vtk1 --summary " + kScratch + "/s.json");
-  INFO(one.err);
-  REQUIRE(one.status == 0);
-  CHECK(one.err.find("--vtk works on one SPH run's particles") != std::string::npos);
-  CHECK_FALSE(summary().contains("N_fine"));
-  CHECK(summary()["parameters"]["pair"] == "false");
-  CHECK(std::filesystem::exists(kScratch + "/vtk1/particles_0000.vtk"));
   // "Before anything runs": on the strong mixed κ the pilot itself refuses 1e-3 (naming --accuracy),
   // so a refusal naming the other option can only have come first.
   const std::string strong = "run --method sph --flow custom --kappa=-4,6,0,-3,-2,8,0,-9,6 --U 5 --t-end 2 --quiet ";
@@ -164,6 +153,22 @@ TEST_CASE("what a pair cannot do is refused before anything runs, naming the opt
               .status == 0);
   CHECK(summary()["parameters"]["init"] == "fibonacci");
   CHECK(summary()["N_fine"].get<double>() == 400.0);
+}
+
+TEST_CASE("from 3e-3 to 4e-3 the one-run outputs take the preset's one-run form") {
+  // One run's model holds from 3e-3 (below, --vtk is refused: the case above); there --vtk asks
+  // for that form instead of a refusal, and the run says so beside the preset's choice.
+  std::filesystem::create_directories(kScratch);
+  std::filesystem::remove_all(kScratch + "/vtk1");
+  const auto one = run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.3 --accuracy 3e-3 --vtk " + kScratch +
+                       "/vtk1 --summary " + kScratch + "/s.json");
+  INFO(one.err);
+  REQUIRE(one.status == 0);
+  CHECK(one.out.find("--vtk works on one SPH run's particles") != std::string::npos);
+  CHECK(one.err.empty());
+  CHECK_FALSE(summary().contains("N_fine"));
+  CHECK(summary()["parameters"]["pair"] == "false");
+  CHECK(std::filesystem::exists(kScratch + "/vtk1/particles_0000.vtk"));
 }
 
 TEST_CASE("--accuracy is refused, in one line naming it, where no error model covers the run") {

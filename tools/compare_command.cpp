@@ -59,7 +59,6 @@ int compare_command(Options& o) {
   const std::string method = o.choice("method", "sph", {"sph", "bd", "closure"});
   refuse_inapplicable(o, method);
   apply_defaults(o, method);
-  one_run_for_particle_outputs(o, method);
   refuse_for_pair(o, method);
   if (o.given("threads")) omp_set_num_threads(static_cast<int>(o.integer("threads", 1)));
   const double t_end = o.real("t-end", 10);

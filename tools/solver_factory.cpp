@@ -73,19 +73,20 @@ bool runs_pair(const Options& o, const std::string& method) {
   return o.given("accuracy") && o.real("accuracy", 1.0) < sph_pair_below;
 }
 
-void one_run_for_particle_outputs(Options& o, const std::string& method) {
-  if (method != "sph" || o.given("pair") || !o.given("accuracy")) return;
+std::string one_run_for_particle_outputs(Options& o, const std::string& method) {
+  if (method != "sph" || o.given("pair") || !o.given("accuracy")) return "";
   const double target = o.real("accuracy", 1.0);
-  if (!(target >= sph_min_target && target < sph_pair_below)) return;
+  if (!(target >= sph_min_target && target < sph_pair_below)) return "";
   for (const char* one_run : {"vtk", "checkpoint", "restart"})
     if (o.given(one_run)) {
       o.set("pair", "false");
-      if (!o.flag("quiet"))
-        std::fprintf(stderr, "kinsph: --%s works on one SPH run's particles: --accuracy %s takes its one-run form "
-                             "(pair = false), whose model holds from %g\n",
-                     one_run, o.text("accuracy", "").c_str(), sph_min_target);
-      return;
+      std::ostringstream note;
+      note << "accuracy " << o.text("accuracy", "") << ": --" << one_run
+           << " works on one SPH run's particles: the preset's one-run form (as --pair=false), whose model holds from "
+           << sph_min_target;
+      return note.str();
     }
+  return "";
 }
 
 void refuse_for_pair(const Options& o, const std::string& method) {
