@@ -187,16 +187,33 @@ double wendland_power_moment(KernelKind kind, int m) {
   return std::ldexp(beta, m + 1) * (1.0 + 4.0 * (d + 1) / (d + 6));
 }
 
+// The odd power moments M_1, M_3, …, M_9 that the averages below use, per Wendland kernel: the
+// same numbers as wendland_power_moment, computed once. Adaptive widths take every particle's
+// moments at every evaluation, and recomputing these (two ldexp calls each) there was a fifth of
+// a tumbling run's serial time at N = 2000 (perf).
+constexpr std::size_t wendland_table_terms = 5;
+using WendlandOddMoments = std::array<double, wendland_table_terms>;
+const WendlandOddMoments& wendland_odd_moments(KernelKind kind) {
+  static const auto table = [](KernelKind k) {
+    WendlandOddMoments t{};
+    for (std::size_t j = 0; j < wendland_table_terms; ++j) t[j] = wendland_power_moment(k, 2 * static_cast<int>(j) + 1);
+    return t;
+  };
+  static const WendlandOddMoments c2 = table(KernelKind::wendland), c4 = table(KernelKind::wendland_c4);
+  return kind == KernelKind::wendland_c4 ? c4 : c2;
+}
+
 // ⟨f⟩ for a Wendland kernel, f given by its coefficients in y = chord².
 template <std::size_t N>
 double wendland_average(KernelKind kind, const double (&f)[N], double s2) {
+  static_assert(N <= wendland_table_terms);
+  const WendlandOddMoments& moment = wendland_odd_moments(kind);
   double sum = 0.0, sj = 1.0;
-  for (std::size_t j = 0; j < N; ++j, sj *= s2)
-    sum += f[j] * sj * wendland_power_moment(kind, 2 * static_cast<int>(j) + 1);
-  return sum / wendland_power_moment(kind, 1);
+  for (std::size_t j = 0; j < N; ++j, sj *= s2) sum += f[j] * sj * moment[j];
+  return sum / moment[0];
 }
 
-double wendland_normalisation(KernelKind kind, double s2) { return two_pi * s2 * wendland_power_moment(kind, 1); }
+double wendland_normalisation(KernelKind kind, double s2) { return two_pi * s2 * wendland_odd_moments(kind)[0]; }
 
 KernelMoments wendland_moments(KernelKind kind, double h) {
   const double s = std::sin(h), s2 = s * s;
