@@ -189,8 +189,8 @@ double wendland_power_moment(KernelKind kind, int m) {
 
 // The odd power moments M_1, M_3, …, M_9 that the averages below use, per Wendland kernel: the
 // same numbers as wendland_power_moment, computed once. Adaptive widths take every particle's
-// moments at every evaluation, and recomputing these (two ldexp calls each) there was a fifth of
-// a tumbling run's serial time at N = 2000 (perf).
+// moments at every evaluation, and recomputing these (two ldexp calls each) there took 18 % of a
+// tumbling run's samples at N = 2000, all on the calling thread (perf).
 constexpr std::size_t wendland_table_terms = 5;
 using WendlandOddMoments = std::array<double, wendland_table_terms>;
 const WendlandOddMoments& wendland_odd_moments(KernelKind kind) {

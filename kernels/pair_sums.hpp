@@ -39,7 +39,8 @@ struct Sources {
   const double* cos_support;  // cos(2 h_j)
   // Interleaved pairs {s_j, w_j}: s_j = 1/h_j (cusp, spline) or 1/sin h_j (Wendland), the weight
   // w_j = 1/(2N A(h_j)). Side by side because both are read for each kept pair (gathered by
-  // slot, or loaded as two vectors by a query alone on AVX-512 and AVX2): one cache line, not two. The gradient weight is derived: w_j·s_j (cusp, spline), w_j·s_j²·(−K'(q)/q)
+  // slot, or loaded as two vectors by a query alone on AVX-512 and AVX2): one cache line, not
+  // two. The gradient weight is derived: w_j·s_j (cusp, spline), w_j·s_j²·(−K'(q)/q)
   // (Wendland C2: 5(1 − q/2)³; C4: (14/3)(1 + 5q/2)(1 − q/2)⁵).
   const double* scale_weight;
 };

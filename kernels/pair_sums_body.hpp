@@ -19,8 +19,8 @@
 // the group's slots, each tagged with the queries it belongs to; SSE2 and NEON keep slots too.
 // Per kept pair (pass 2, full vectors; on the group path over the group's union, the other
 // queries' lanes weighted 0): 5 loads, gathered by slot where pass 1 kept slots ({1/h_j, w_j}
-// side by side; on the group path once per group, not per query), u·u_j again for the sign fold (3 FMA, 2 bit ops),
-// chord (3 FMA + 3 FMA); cusp/spline: θ/h from c and c² (the degree-19 polynomial of
+// side by side; on the group path once per group, not per query), u·u_j again for the sign
+// fold (3 FMA, 2 bit ops), chord (3 FMA + 3 FMA); cusp/spline: θ/h from c and c² (the degree-19 polynomial of
 // fast_math.hpp in c², AVX-512 and SSE2 by Estrin, ≈ 24 FMA/mul on a chain 5 deep; AVX2 by Horner
 // in c⁴, 19 FMA on a chain 10 deep, for its 16 registers; beside √c²), sin θ =
 // √(c² − c⁴/4) and one division for w_j/(h_j sin θ), the shape (≈ 5 FMA, spline 2 blends),
@@ -283,8 +283,8 @@ template <class Shape, bool Gradient>
 // every candidate (3 FMA and a compare) and appends the kept candidates to one buffer (a query
 // alone on AVX-512 and AVX2: their sources themselves; otherwise their slots); when it holds
 // `batch`, pass 2 gathers the slots' sources where it has slots and evaluates the kernel over
-// the contiguous buffers, in full vectors. A cell-list query visits dozens of short ranges (a few cells each,
-// 10–50 candidates, a third of them kept), so taking ranges one by one would spend most of pass 2
+// the contiguous buffers, in full vectors. A cell-list query visits dozens of short ranges (a
+// few cells each, 10–50 candidates, a third of them kept), so taking ranges one by one would spend most of pass 2
 // on padding lanes and on per-range horizontal sums; here a query pads at most one vector and
 // sums its lanes once. The order of the pairs is fixed by the ranges, not by the thread.
 inline constexpr std::size_t batch = 512;
@@ -295,9 +295,9 @@ inline constexpr std::int64_t slot_bits = query_tag(group_size - 1) - 1;
 static_assert(group_size >= 2 && group_size <= 8, "one tag bit per query, below bit 63; slots keep 55 bits or more");
 
 /// The kept pairs of a query or group awaiting pass 2: their slots (where pass 1 keeps slots), and
-/// the source arrays pass 2 reads. Room for `batch` plus five vectors: up to four appends between flush tests once the
-/// count is just under `batch`, each of which may write a whole vector past it (and the zero
-/// padding after the last partial vector). The count lives in filter_ranges' local variable while
+/// the source arrays pass 2 reads. Room for `batch` plus five vectors: up to four appends between
+/// flush tests once the count is just under `batch`, each of which may write a whole vector past
+/// it (and the zero padding after the last partial vector). The count lives in filter_ranges' local variable while
 /// pass 1 runs: as a member it was stored and reloaded on every vector, since the compaction's
 /// vector store may alias it.
 struct KeptBuffer {

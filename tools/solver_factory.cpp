@@ -33,6 +33,13 @@ Enum pick(const Options& o, const NameTable<Enum, Count>& table, Enum fallback) 
   }
 }
 
+// The first of the options that work on one SPH run's particles that is given, or null.
+const char* particle_output_given(const Options& o) {
+  for (const char* one_run : {"vtk", "checkpoint", "restart"})
+    if (o.given(one_run)) return one_run;
+  return nullptr;
+}
+
 }  // namespace
 
 std::vector<std::string> closure_names() {
@@ -74,29 +81,25 @@ bool runs_pair(const Options& o, const std::string& method) {
 }
 
 std::string one_run_for_particle_outputs(Options& o, const std::string& method) {
-  if (method != "sph" || o.given("pair") || !o.given("accuracy")) return "";
-  const double target = o.real("accuracy", 1.0);
-  if (!(target >= sph_min_target && target < sph_pair_below)) return "";
-  for (const char* one_run : {"vtk", "checkpoint", "restart"})
-    if (o.given(one_run)) {
-      o.set("pair", "false");
-      std::ostringstream note;
-      note << "accuracy " << o.text("accuracy", "") << ": --" << one_run
-           << " works on one SPH run's particles: the preset's one-run form (as --pair=false), whose model holds from "
-           << sph_min_target;
-      return note.str();
-    }
-  return "";
+  // Where the preset would pick a pair (runs_pair, no --pair given) and one run's model holds too.
+  if (o.given("pair") || !runs_pair(o, method) || !(o.real("accuracy", 0.0) >= sph_min_target)) return "";
+  const char* one_run = particle_output_given(o);
+  if (one_run == nullptr) return "";
+  o.set("pair", "false");
+  std::ostringstream note;
+  note << "accuracy " << o.text("accuracy", "") << ": --" << one_run
+       << " works on one SPH run's particles: the preset's one-run form (as --pair=false), whose model holds from "
+       << sph_min_target;
+  return note.str();
 }
 
 void refuse_for_pair(const Options& o, const std::string& method) {
   if (!runs_pair(o, method)) return;
   const std::string why = o.given("pair") ? "--pair" : "--pair (the --accuracy preset's form below 4e-3)";
-  for (const char* one_run : {"vtk", "checkpoint", "restart"})
-    if (o.given(one_run))
-      throw UsageError{std::string("option --") + one_run + ": works on one SPH run's particles, and " + why +
-                       " runs two (allowed " +
-                       (o.given("pair") ? "without --pair" : "with --accuracy >= 3e-3: one run") + ")"};
+  if (const char* one_run = particle_output_given(o))
+    throw UsageError{std::string("option --") + one_run + ": works on one SPH run's particles, and " + why +
+                     " runs two (allowed " +
+                     (o.given("pair") ? "without --pair" : "with --accuracy >= 3e-3: one run") + ")"};
   const std::string init = o.text("init", "fibonacci");
   if (o.given("init") && init != "fibonacci")
     throw UsageError{"option --init: value '" + init + "' is not allowed with " + why +
