@@ -51,19 +51,29 @@ std::uint32_t locality_key(const Eigen::Vector3d& u) noexcept {
 }
 
 std::vector<std::uint32_t> locality_order(std::span<const Eigen::Vector3d> points) {
+  LocalityOrder sorter;
+  const std::span<const std::uint32_t> order = sorter.sort(points);
+  return {order.begin(), order.end()};
+}
+
+std::span<const std::uint32_t> LocalityOrder::sort(std::span<const Eigen::Vector3d> points) {
   if (points.size() > std::numeric_limits<std::uint32_t>::max())
     throw_invalid("points", points.size(), "at most 2^32 - 1 points");
   const std::size_t n = points.size();
-  std::vector<std::uint32_t> key(n), order(n), key_next(n), order_next(n);
+  std::vector<std::uint32_t>&key = key_, &order = order_, &key_next = key_next_, &order_next = order_next_;
+  for (auto* v : {&key, &order, &key_next, &order_next}) v->resize(n);
   for_each_index(n, n >= light_loop_parallel_from, [&](std::size_t i) { key[i] = locality_key(points[i]); });
   for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
   // Least-significant-digit radix sort, 8 bits a pass: stable, so from the identity ties stay in
   // index order (the order of one sort by key then index). The merged sources sort every
   // evaluation's points; at N = 4000 a comparison sort of key-index words was ~4 % of an
   // elongation run's profile, these four counting passes a fraction of that.
+  // The four digits' counts in one pass over the keys.
+  std::size_t counts[4][257] = {};
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 4; ++d) ++counts[d][((key[i] >> (8 * d)) & 0xFFu) + 1];
   for (int shift = 0; shift < 32; shift += 8) {
-    std::size_t count[257] = {};
-    for (std::size_t i = 0; i < n; ++i) ++count[((key[i] >> shift) & 0xFFu) + 1];
+    std::size_t* count = counts[shift / 8];
     if (n == 0 || count[((key[0] >> shift) & 0xFFu) + 1] == n) continue;  // one digit: nothing moves
     for (int d = 0; d < 256; ++d) count[d + 1] += count[d];
     for (std::size_t i = 0; i < n; ++i) {

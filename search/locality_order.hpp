@@ -20,6 +20,17 @@ namespace kinsph {
 /// for more than 2³² − 1 points.
 std::vector<std::uint32_t> locality_order(std::span<const Eigen::Vector3d> points);
 
+/// The same order, in buffers kept from one call to the next: a caller that orders points every
+/// step (the SPH driver's merged sources) allocates and clears nothing after the first.
+class LocalityOrder {
+ public:
+  /// locality_order(points); valid until the next call.
+  std::span<const std::uint32_t> sort(std::span<const Eigen::Vector3d> points);
+
+ private:
+  std::vector<std::uint32_t> key_, order_, key_next_, order_next_;
+};
+
 /// The key of one point: face (0, 1, 2) in bits 30–31, the Morton code of its face coordinates below.
 std::uint32_t locality_key(const Eigen::Vector3d& u) noexcept;
 

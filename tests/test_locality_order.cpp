@@ -99,6 +99,20 @@ TEST_CASE("the order sorts by key, ties by index (against a comparison sort)") {
   CHECK(locality_order(axes) == std::vector<std::uint32_t>{2, 1, 4, 0, 3});
 }
 
+TEST_CASE("a LocalityOrder reused across calls gives each point set's own order") {
+  // Its buffers carry the last call's keys and order: sizes that grow, shrink and fall to
+  // nothing, and points of one key (every pass skipped), must not see them.
+  LocalityOrder sorter;
+  for (const std::size_t n : {3000u, 700u, 4100u, 0u, 1u, 2500u}) {
+    const auto p = random_points(n, 10 + n);
+    const std::span<const std::uint32_t> order = sorter.sort(p);
+    CHECK(std::vector<std::uint32_t>(order.begin(), order.end()) == locality_order(p));
+  }
+  const std::vector<Eigen::Vector3d> same(50, Eigen::Vector3d::UnitX());
+  const std::span<const std::uint32_t> order = sorter.sort(same);
+  for (std::uint32_t i = 0; i < same.size(); ++i) REQUIRE(order[i] == i);
+}
+
 TEST_CASE("a zero or non-finite vector gets a key, not undefined behaviour") {
   // The caller checks for unit vectors; the key only has to be defined (the merged sources ask
   // for keys before any check).

@@ -84,7 +84,9 @@ bool SphSolver::merged_density_and_gradient() {
   const double H = options_.H;
   const double cap_area = 2 * std::numbers::pi * (1 - std::cos(2 * H));
   const double max_gap_sq = 0.25 * H * H;
-  merged_.resize(n);  // at most one source per particle; cut to the count below
+  // The runs' positions go to run_x_/y/z first, then into a store of their count: sizing the
+  // store (13 arrays) to n and back each evaluation cleared ~170 kB at N = 2000.
+  run_x_.clear(), run_y_.clear(), run_z_.clear();
   merged_mass_.clear();
   query_points_.resize(n);
   bool finite = true;
@@ -96,7 +98,7 @@ bool SphSolver::merged_density_and_gradient() {
   // would name a merged source).
   if (!finite) return false;
   // Runs of the locality order (u and −u folded together: a member is taken on the first's side).
-  const std::vector<std::uint32_t> order = locality_order(query_points_);
+  const std::span<const std::uint32_t> order = locality_.sort(query_points_);
   for (std::size_t a = 0; a < n;) {
     const std::size_t j = order[a];
     // In double before the cast: ψ may be anything after a failed step, and NaN compares false.
@@ -108,7 +110,10 @@ bool SphSolver::merged_density_and_gradient() {
     std::size_t m = 0;
     for (; m < k && a + m < n; ++m) {
       const std::size_t i = order[a + m];
-      const double side = store_.x[i] * store_.x[j] + store_.y[i] * store_.y[j] + store_.z[i] * store_.z[j] < 0 ? -1.0 : 1.0;
+      // ±1 by arithmetic, not a branch: the sign of a neighbour's dot is a coin toss near the
+      // equator of a girdle or a peak's fold (−1 where the dot is below 0, +1 otherwise and for NaN).
+      const double dot = store_.x[i] * store_.x[j] + store_.y[i] * store_.y[j] + store_.z[i] * store_.z[j];
+      const double side = 2.0 * static_cast<double>(!(dot < 0.0)) - 1.0;
       const double dx = side * store_.x[i] - store_.x[j], dy = side * store_.y[i] - store_.y[j],
                    dz = side * store_.z[i] - store_.z[j];
       if (m > 0 && dx * dx + dy * dy + dz * dz > max_gap_sq) break;
@@ -117,10 +122,9 @@ bool SphSolver::merged_density_and_gradient() {
     // A run of one is the particle itself, exactly: no renormalisation, so its self pair is at
     // distance 0 as in the plain sums.
     const double inv = m == 1 ? 1.0 : 1.0 / std::sqrt(sx * sx + sy * sy + sz * sz);
-    const std::size_t q = merged_mass_.size();
-    merged_.x[q] = m == 1 ? store_.x[j] : sx * inv;
-    merged_.y[q] = m == 1 ? store_.y[j] : sy * inv;
-    merged_.z[q] = m == 1 ? store_.z[j] : sz * inv;
+    run_x_.push_back(m == 1 ? store_.x[j] : sx * inv);
+    run_y_.push_back(m == 1 ? store_.y[j] : sy * inv);
+    run_z_.push_back(m == 1 ? store_.z[j] : sz * inv);
     merged_mass_.push_back(static_cast<double>(m));
     a += m;
   }
@@ -128,6 +132,9 @@ bool SphSolver::merged_density_and_gradient() {
   source_count_ = M;
   if (M == n) return false;  // nothing merged: the plain sums, exactly
   merged_.resize(M);
+  std::copy(run_x_.begin(), run_x_.end(), merged_.x.begin());
+  std::copy(run_y_.begin(), run_y_.end(), merged_.y.begin());
+  std::copy(run_z_.begin(), run_z_.end(), merged_.z.begin());
   merged_.set_uniform_width(H);
   // The build reorders the merged store: carry the masses through its ids.
   for (std::size_t q = 0; q < M; ++q) merged_.id[q] = static_cast<std::uint32_t>(q);

@@ -102,6 +102,8 @@ class SphSolver final : public Solver {
   ParticleStore merged_;                      // merged sources (source_cap)
   CellListSearch merged_search_;
   std::vector<double> merged_mass_, merged_factor_;  // members per run; their mass factors in build order
+  std::vector<double> run_x_, run_y_, run_z_;         // the runs' positions, in run order
+  LocalityOrder locality_;                            // the query points' order, buffers kept
   std::vector<Eigen::Vector3d> query_points_, query_gradient_;
   bool merged_density_and_gradient();  // false (nothing written) where no run merges
   std::size_t source_count_ = 0;
