@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "kinsph/solvers/sph/chebyshev_stages.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
 #include "kinsph/core/errors.hpp"
 #include "kinsph/core/exact_elongation.hpp"
@@ -123,8 +124,9 @@ TEST_CASE("U=4 Pe=0: an isotropic start stays isotropic") {
 TEST_CASE("Euler, Heun and RK4 converge at orders 1, 2 and 4 on the N-particle ODE") {
   // Fixed widths make the right-hand side a smooth function of the positions. Richardson:
   // with e(dt) ≈ C dt^p, (y_dt − y_dt/2)/(y_dt/2 − y_dt/4) → 2^p.
+  // rkc: at these steps (below 0.03 of Euler's limit 0.19) its two-stage form.
   for (auto [kind, p] : {std::pair{IntegratorKind::euler, 1}, std::pair{IntegratorKind::heun, 2},
-                         std::pair{IntegratorKind::rk4, 4}}) {
+                         std::pair{IntegratorKind::rk4, 4}, std::pair{IntegratorKind::rkc, 2}}) {
     std::vector<std::vector<double>> y;
     for (double dt : {0.04, 0.02, 0.01}) {
       SphOptions o = paper_options(60, 0.5, dt);
@@ -143,6 +145,84 @@ TEST_CASE("Euler, Heun and RK4 converge at orders 1, 2 and 4 on the N-particle O
     // The leading error term dominates to within a relative O(dt) correction: allow ±25%.
     CHECK(ratio > 0.75 * expected);
     CHECK(ratio < 1.25 * expected);
+  }
+}
+
+namespace {
+
+// The local error constant of s Chebyshev stages on y' = λy: P_s(z) = 1 + z + z²/2 + (e3 + 1/6) z³ + …
+double chebyshev_error_constant(int s) {
+  const ChebyshevStages k = chebyshev_stages(s);
+  auto factor = [&](double z) {
+    double y0 = 1.0, before = 1.0, last = 1.0 + k.stage[1].mu_tilde * z;
+    for (int j = 2; j <= s; ++j) {
+      const ChebyshevStage& w = k.stage[j];
+      const double y = (1 - w.mu - w.nu) * y0 + w.mu * last + w.nu * before + w.mu_tilde * z * last + w.gamma_tilde * z * y0;
+      before = last;
+      last = y;
+    }
+    return last;
+  };
+  const double z = 1e-3;  // odd part of (P − 1 − z − z²/2)/z³: the z⁴ term cancels
+  return 0.5 * ((factor(z) - 1 - z - z * z / 2) / (z * z * z) + (factor(-z) - 1 + z - z * z / 2) / (-z * z * z)) - 1.0 / 6;
+}
+
+}  // namespace
+
+TEST_CASE("rkc: past Euler's limit its stages keep it stable, at the error constant of its stages") {
+  // A smooth set (fixed widths, Fibonacci start) at 40 neighbours: the Brownian term is stiff, so
+  // Euler's stable step (0.0079 here) is far below what the flow needs. RKC's global error is
+  // C_s dt², and C_s follows the stages' local error constant e3(s) (e3(2) = −1/6, e3(8) ≈ −0.070):
+  // C_2 is measured from two-stage steps, the many-stage errors must then be C_2 e3(s)/e3(2) dt²
+  // within a factor 2 (the nonlinear terms of the third-order error have other constants; measured
+  // 1.0–1.15). Euler at twice its limit, for scale, lets the particle noise grow.
+  const auto run = [](IntegratorKind kind, double dt) {
+    SphOptions o = paper_options(2000, 0.1, dt);
+    o.width = WidthMode::fixed;
+    o.kernel = KernelKind::wendland;
+    o.init = "fibonacci";
+    o.integrator = kind;
+    SphSolver solver({4.0, Flow::shear(1.0)}, o);
+    solver.on_warning = {};
+    solver.advance_to(0.4);
+    return solver.second_moment();
+  };
+  SphOptions probe_options = paper_options(2000, 0.1, 1e-6);
+  probe_options.width = WidthMode::fixed;
+  probe_options.kernel = KernelKind::wendland;
+  probe_options.init = "fibonacci";
+  SphSolver probe({4.0, Flow::shear(1.0)}, probe_options);
+  probe.step(1e-6);
+  const double limit = probe.stable_step();
+  const Eigen::Matrix3d exact = run(IntegratorKind::rk4, 0.1 * limit);
+  const double e_fine = (run(IntegratorKind::rkc, 0.1 * limit) - exact).norm();
+  const double e_coarse = (run(IntegratorKind::rkc, 0.2 * limit) - exact).norm();
+  CHECK(e_coarse / e_fine == doctest::Approx(4.0).epsilon(0.25));  // two stages: order 2
+  const double c2 = e_fine / std::pow(0.1 * limit, 2);
+  for (const double factor : {6.4, 12.7}) {
+    const double dt = factor * limit;
+    const int s = chebyshev_stages_for(dt * real_stability_limit(IntegratorKind::euler) / (0.8 * limit)).s;
+    const double predicted = c2 * chebyshev_error_constant(s) / chebyshev_error_constant(2) * dt * dt;
+    const double e = (run(IntegratorKind::rkc, dt) - exact).norm();
+    INFO(factor << "x Euler's limit, " << s << " stages: error " << e << ", predicted " << predicted);
+    CHECK(s >= 6);
+    CHECK(e < 2.0 * predicted);
+    CHECK(e > 0.5 * predicted);
+  }
+  const double e_euler = (run(IntegratorKind::euler, 2.0 * limit) - exact).norm();
+  MESSAGE("Euler at 2x its limit: error " << e_euler);
+  CHECK(e_euler > 10.0 * (run(IntegratorKind::rkc, 12.7 * limit) - exact).norm());
+}
+
+TEST_CASE("rkc needs a fixed step") {
+  SphOptions o;
+  o.integrator = IntegratorKind::rkc;
+  o.auto_step = true;
+  try {
+    SphSolver s({1.0, Flow::rest()}, o);
+    FAIL("no exception");
+  } catch (const InvalidArgument& e) {
+    CHECK(e.parameter() == "dt");
   }
 }
 
@@ -201,9 +281,15 @@ TEST_CASE("1- and 2-thread trajectories are bitwise identical") {
       solver.on_warning = {};
       solver.advance_to(0.2);
       y.push_back(positions_by_id(solver.particles()));
+      o.integrator = IntegratorKind::rkc;  // stages from the state's rates: the same for any team
+      o.dt = 0.1;
+      SphSolver chebyshev({4.0, Flow::shear(1.0)}, o);
+      chebyshev.advance_to(0.2);
+      y.push_back(positions_by_id(chebyshev.particles()));
     }
     omp_set_num_threads(2);
-    CHECK(y[0] == y[1]);
+    CHECK(y[0] == y[2]);
+    CHECK(y[1] == y[3]);
   }
 }
 

@@ -56,7 +56,7 @@ std::vector<OptionSpec> make_table() {
       {"width", kSph, "", choices(width_names.allowed()), "kernel widths: adaptive (paper 5.4) or all H", one_of(names_of(width_names))},
       {"kernel", kSph, "", choices(kernel_names.allowed()), "smoothing kernel", one_of(names_of(kernel_names))},
       {"search", kSph, "", choices(search_names.allowed()), "neighbour search", one_of(names_of(search_names))},
-      {"integrator", kSph, "", choices(integrator_names.allowed()), "time integrator (adaptive: Bogacki-Shampine 3(2))", one_of(names_of(integrator_names))},
+      {"integrator", kSph, "", choices(integrator_names.allowed()), "time integrator (adaptive: Bogacki-Shampine 3(2); rkc: Runge-Kutta-Chebyshev of order 2 at a fixed --dt, with the stages its stability needs)", one_of(names_of(integrator_names))},
       {"tol", kSph | kSpectral, "", "a number in (0, 1]", "local error tolerance (sph: --integrator adaptive only)", real_in(0, 1, Ends::open_low)},
       {"dt", kSph | kBd | kClosure, "1/D_r", "auto, or a finite number in (0, 1e6]", "time step; auto (sph): 0.8 x the stable step, every step", word_or("auto", real_in(0, 1e6, Ends::open_low))},
       {"t-end", kAllMethods, "1/D_r", "a finite number in [0, 1e9]", "end time", real_in(0, 1e9, Ends::closed)},

@@ -154,7 +154,7 @@ struct Grid {
   std::vector<double> sph_N{300, 1000, 3000}, sph_neighbours{30, 60};
   // Fixed-step integrators: dt = fraction × the driver's stable-step estimate at t = 0 (the
   // Brownian term is stiff, limit ∝ h_min²); adaptive: its tolerances.
-  std::vector<double> sph_dt_fraction{0.5, 0.2}, sph_tol{1e-3, 1e-4};
+  std::vector<double> sph_dt_fraction{0.5, 0.2}, sph_tol{1e-3, 1e-4}, sph_rkc_dt{0.05, 0.1};
   std::vector<std::string> sph_integrators{"euler", "heun"}, sph_init{"fibonacci"}, sph_pilot{"previous"},
       sph_width{"adaptive"}, sph_kernel{"cusp"};
   std::vector<double> bd_N{1000, 10000, 100000}, bd_dt{0.01, 0.003};
@@ -236,12 +236,12 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
     for (const auto& [kernel, width, pilot, neighbour_list] : sph_configs(g))
     for (const double nb : neighbour_list)
       for (const auto& integrator : g.sph_integrators)
-        for (const double knob : integrator == "adaptive" ? g.sph_tol : g.sph_dt_fraction)
+        for (const double knob : integrator == "adaptive" ? g.sph_tol : integrator == "rkc" ? g.sph_rkc_dt : g.sph_dt_fraction)
           for (const auto& init : g.sph_init) {
            // One run of this configuration at n_run particles and step multiple m (0, the default
            // rule, unless the runs have a step rule to choose: auto steps of a fixed-step
            // integrator); a run already made is reused, with its time.
-           const bool step_rule = g.sph_step == "auto" && integrator != "adaptive";
+           const bool step_rule = g.sph_step == "auto" && integrator != "adaptive" && integrator != "rkc";
            char numbers[64];  // %.17g: every distinct neighbour count and step fraction or tolerance
            std::snprintf(numbers, sizeof numbers, "%.17g:%.17g", nb, knob);
            auto& made = sph_runs[kernel + ":" + width + ":" + pilot + ":" + numbers + ":" + integrator + ":" + init];
@@ -269,7 +269,10 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
             r.kernel = kernel;
             r.pilot = pilot;
             r.width = width;
-            if (o.integrator == IntegratorKind::adaptive) {
+            if (o.integrator == IntegratorKind::rkc) {
+              o.dt = knob;  // a fixed step; the stages follow the widths
+              r.dt = knob;
+            } else if (o.integrator == IntegratorKind::adaptive) {
               o.tol = knob;
               o.dt = 1e-3;  // first trial step only
               r.dt = -knob;  // recorded as −tol: the CSV's dt column of an adaptive run
@@ -456,6 +459,7 @@ int main(int argc, char** argv) {
       else if (a == "--sph-neighbours") g.sph_neighbours = numbers(v);
       else if (a == "--sph-dt-fraction") g.sph_dt_fraction = numbers(v);
       else if (a == "--sph-tol") g.sph_tol = numbers(v);
+      else if (a == "--sph-rkc-dt") g.sph_rkc_dt = numbers(v);
       else if (a == "--sph-integrators") g.sph_integrators = split(v);
       else if (a == "--sph-init") g.sph_init = split(v);
       else if (a == "--sph-pilot") g.sph_pilot = split(v);

@@ -15,6 +15,7 @@ int order_of(IntegratorKind kind) {
     case IntegratorKind::heun: return 2;
     case IntegratorKind::rk4: return 4;
     case IntegratorKind::adaptive: return 3;
+    case IntegratorKind::rkc: return 2;
   }
   return 0;
 }
@@ -27,6 +28,7 @@ double real_stability_limit(IntegratorKind kind) {
     case IntegratorKind::heun: return 2.0;
     case IntegratorKind::rk4: return 2.785293563405282;
     case IntegratorKind::adaptive: return 2.512745326618;
+    case IntegratorKind::rkc: return 53.0 / 27.0;  // two stages, (1 + w0)/w0 at w0 = 27/26; s stages reach ≈ 0.653 s²
   }
   return 2.0;
 }

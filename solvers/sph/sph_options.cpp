@@ -37,6 +37,10 @@ void SphOptions::validate() const {
     if (integrator == IntegratorKind::adaptive)
       throw_invalid("source_cap", source_cap, "0 with --integrator adaptive (a fixed-step integrator)");
   }
+  // Its stages, not its step, follow the widths: a step bound to the widths would make it Euler's
+  // at s stages' cost.
+  if (integrator == IntegratorKind::rkc && auto_step)
+    throw_invalid("dt", "auto", "a fixed step with --integrator rkc (the stages follow the stable step)");
   if (is_aligned(parse_initial_state(init)))
     throw_invalid("init", init, "for SPH one of " + initial_state_names.allowed_if([](InitialState s) { return !is_aligned(s); }, ", ") +
                                     " (an aligned state is a delta, with no kernel density)");

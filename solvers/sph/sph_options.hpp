@@ -44,7 +44,7 @@ struct SphOptions {
   KernelKind kernel = KernelKind::cusp;
   SearchKind search = SearchKind::cells;
   IntegratorKind integrator = IntegratorKind::euler;
-  double dt = 0.03;                     // fixed step, or the first trial step of `adaptive`
+  double dt = 0.03;                     // fixed step (rkc: its stages follow the widths), or the first trial step of `adaptive`
   /// Step rule instead of `dt`: before every step, step_safety × SphSolver::stable_step() at the
   /// current widths and drift (so the step follows the widths as they change), and the first trial
   /// step of `adaptive`. The steps land on every advance_to target (step_multiple says how).

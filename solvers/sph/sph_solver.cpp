@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "kinsph/solvers/sph/chebyshev_stages.hpp"
 #include "kinsph/solvers/sph/moment_pilot.hpp"
 #include "kinsph/solvers/sph/stable_step.hpp"
 #include "kinsph/core/errors.hpp"
@@ -25,6 +26,7 @@ int stages_of(IntegratorKind kind) {
     case IntegratorKind::heun: return 2;
     case IntegratorKind::rk4: return 4;
     case IntegratorKind::adaptive: return 4;
+    case IntegratorKind::rkc: return 3;  // F(Y0) and the positions of the two stages before, by id
   }
   return 1;
 }
@@ -303,13 +305,17 @@ void SphSolver::set_stage_positions(double dt, std::span<const double> weights, 
   });
 }
 
-double SphSolver::stable_step() const {
-  const double h_min = store_.empty() ? options_.H : *std::min_element(store_.h().begin(), store_.h().end());
+double SphSolver::drift_rate_bound() const {
   // The drift M·u − (u·M·u)u contracts fastest near the leading eigenvector of sym(M), at the
   // rate μ_max − μ_min of sym(M) (the antisymmetric part only rotates: imaginary eigenvalues).
   const Eigen::Matrix3d sym = 0.5 * (drift_matrix_ + drift_matrix_.transpose());
   const Eigen::Vector3d mu = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sym, Eigen::EigenvaluesOnly).eigenvalues();
-  return stable_step_estimate(options_.kernel, options_.integrator, h_min, mu(2) - mu(0));
+  return mu(2) - mu(0);
+}
+
+double SphSolver::stable_step() const {
+  const double h_min = store_.empty() ? options_.H : *std::min_element(store_.h().begin(), store_.h().end());
+  return stable_step_estimate(options_.kernel, options_.integrator, h_min, drift_rate_bound());
 }
 
 void SphSolver::maybe_warn_step(double dt) {
@@ -449,6 +455,7 @@ double SphSolver::step_fixed(double dt) {
         set_stage_positions(dt, rk4_b, 3);
         break;
       }
+      case IntegratorKind::rkc: chebyshev_step(dt); break;
       case IntegratorKind::adaptive: break;
     }
     check_state(dt);
@@ -459,6 +466,45 @@ double SphSolver::step_fixed(double dt) {
   t_ += dt;
   ++steps_;
   return dt;
+}
+
+void SphSolver::chebyshev_step(double dt) {
+  // RKC2 (solvers/sph/chebyshev_stages.hpp), each stage pulled back onto the sphere as the other
+  // integrators' are (a retraction that keeps the order). The stages: the fewest whose real
+  // stability interval holds dt·ρ at the step safety, ρ = 2 / Euler's stable step at this
+  // state's smallest width and drift (solvers/sph/stable_step.hpp).
+  evaluate_rates(t_);
+  const double h_min = *std::min_element(store_.h().begin(), store_.h().end());
+  const double euler_limit = stable_step_estimate(options_.kernel, IntegratorKind::euler, h_min, drift_rate_bound());
+  const ChebyshevStages k = chebyshev_stages_for(dt * real_stability_limit(IntegratorKind::euler) /
+                                                 (options_.step_safety * euler_limit));
+  const std::size_t n = store_.size();
+  // kx_[0]: F(Y_0); kx_[1], kx_[2]: the positions Y_{j−1}, Y_{j−2}; all by particle id.
+  auto stage = [&](int j) {
+    const ChebyshevStage& w = k.stage[j];
+    const double keep = 1.0 - w.mu - w.nu, own = w.mu_tilde * dt, first = w.gamma_tilde * dt;
+    for_each_index(n, n >= light_loop_parallel_from, [&](std::size_t slot) {
+      const std::uint32_t p = store_.id[slot];
+      if (j == 1) {
+        kx_[0][p] = store_.vx[slot], ky_[0][p] = store_.vy[slot], kz_[0][p] = store_.vz[slot];
+        kx_[1][p] = ux0_[p], ky_[1][p] = uy0_[p], kz_[1][p] = uz0_[p];  // Y_0, the Y_{j−2} of stage 2
+      }
+      const double px = keep * ux0_[p] + w.mu * kx_[1][p] + w.nu * kx_[2][p] + own * store_.vx[slot] + first * kx_[0][p];
+      const double py = keep * uy0_[p] + w.mu * ky_[1][p] + w.nu * ky_[2][p] + own * store_.vy[slot] + first * ky_[0][p];
+      const double pz = keep * uz0_[p] + w.mu * kz_[1][p] + w.nu * kz_[2][p] + own * store_.vz[slot] + first * kz_[0][p];
+      const double inv = 1.0 / std::sqrt(px * px + py * py + pz * pz);
+      kx_[2][p] = kx_[1][p], ky_[2][p] = ky_[1][p], kz_[2][p] = kz_[1][p];
+      kx_[1][p] = px, ky_[1][p] = py, kz_[1][p] = pz;
+      store_.x[slot] = px * inv;
+      store_.y[slot] = py * inv;
+      store_.z[slot] = pz * inv;
+    });
+  };
+  stage(1);
+  for (int j = 2; j <= k.s; ++j) {
+    evaluate_rates(t_ + k.stage[j - 1].c * dt);
+    stage(j);
+  }
 }
 
 void SphSolver::step_adaptive(double t_limit) {

@@ -80,6 +80,8 @@ class SphSolver final : public Solver {
   double choose_step(double dt_max);
   double step_fixed(double dt_max);  // returns the step taken
   void step_adaptive(double t_limit);
+  void chebyshev_step(double dt);  // IntegratorKind::rkc
+  double drift_rate_bound() const;  // μ_max − μ_min of sym(κ + 3U S), the drift's fastest rate  // second-order Runge–Kutta–Chebyshev, stages from the stable step
   Eigen::Matrix3d mean_field_moment() const;
 
   DoiModel model_;

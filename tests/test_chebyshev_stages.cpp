@@ -1,0 +1,75 @@
+// The Runge–Kutta–Chebyshev weights (solvers/sph/chebyshev_stages.hpp) on the scalar test
+// equation y' = λy, whose one step is y ← P_s(z) y with z = dt λ: the polynomial is second order,
+// bounded by 1 on its real interval [−β(s), 0], unbounded just past it, and β(s) grows as s².
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "kinsph/core/errors.hpp"
+#include "kinsph/solvers/sph/chebyshev_stages.hpp"
+
+using namespace kinsph;
+
+namespace {
+
+// One step of the stage recurrence on y' = λy from y = 1: P_s(z).
+double step_factor(const ChebyshevStages& k, double z) {
+  double y0 = 1.0, before = 1.0, last = 1.0 + k.stage[1].mu_tilde * z;
+  for (int j = 2; j <= k.s; ++j) {
+    const ChebyshevStage& w = k.stage[j];
+    const double y = (1.0 - w.mu - w.nu) * y0 + w.mu * last + w.nu * before + w.mu_tilde * z * last + w.gamma_tilde * z * y0;
+    before = last;
+    last = y;
+  }
+  return last;
+}
+
+}  // namespace
+
+TEST_CASE("the stage polynomial is 1 + z + z^2/2 + O(z^3): a second-order step") {
+  for (int s : {2, 3, 5, 10, 40}) {
+    const ChebyshevStages k = chebyshev_stages(s);
+    // The local error P(z) − e^z is c z³ + O(z⁴): halving z divides it by 8 to O(z).
+    const double e1 = step_factor(k, -1e-2) - std::exp(-1e-2), e2 = step_factor(k, -5e-3) - std::exp(-5e-3);
+    INFO("s = " << s << ": local errors " << e1 << ", " << e2);
+    CHECK(e1 / e2 == doctest::Approx(8.0).epsilon(0.02));
+    CHECK(k.stage[k.s].c == doctest::Approx(1.0).epsilon(1e-12));  // the last stage is at t + dt
+    for (int j = 2; j <= s; ++j) CHECK(k.stage[j].c > k.stage[j - 1].c);
+  }
+}
+
+TEST_CASE("|P_s| <= 1 on [-beta(s), 0] and not beyond; beta(s) -> 0.6534 s^2") {
+  double previous = 0.0;
+  for (int s : {2, 3, 4, 6, 10, 25, 100, 400}) {
+    const ChebyshevStages k = chebyshev_stages(s);
+    double worst = 0.0;
+    for (int i = 0; i <= 20000; ++i) worst = std::max(worst, std::abs(step_factor(k, -k.beta * i / 20000.0)));
+    INFO("s = " << s << ", beta " << k.beta);
+    CHECK(worst <= 1.0 + 1e-12);
+    // Past the interval T_s grows like a Chebyshev polynomial outside [−1, 1]: 20 % out, every
+    // s here amplifies.
+    CHECK(std::abs(step_factor(k, -1.2 * k.beta)) > 1.0);
+    CHECK(k.beta > previous);
+    previous = k.beta;
+  }
+  // Two stages: (1 + w0)/w0 at w0 = 1 + (2/13)/4 = 27/26, i.e. 53/27 (real_stability_limit).
+  CHECK(chebyshev_stages(2).beta == doctest::Approx(53.0 / 27.0).epsilon(1e-14));
+  // As s → ∞ with x = s·acosh(w0) → √(2ε): T_s' ≈ s² sinh x / x, T_s'' ≈ s⁴ (x cosh x − sinh x)/x³,
+  // so β(s)/s² → 2 (x cosh x − sinh x)/(x² sinh x) = 0.65338 at ε = 2/13 (2/3 undamped); the
+  // remainder is O(1/s²).
+  const double x = std::sqrt(2.0 * chebyshev_damping);
+  const double limit = 2.0 * (x * std::cosh(x) - std::sinh(x)) / (x * x * std::sinh(x));
+  CHECK(chebyshev_stages(400).beta / (400.0 * 400.0) == doctest::Approx(limit).epsilon(1e-4));
+}
+
+TEST_CASE("the stage rule takes the fewest stages whose interval holds the reach") {
+  for (double reach : {0.0, 1.0, 1.962, 1.97, 5.2, 5.3, 64.0, 1e3, 2.7e4}) {
+    const ChebyshevStages k = chebyshev_stages_for(reach);
+    INFO("reach " << reach << ": s = " << k.s);
+    CHECK(k.beta >= reach);
+    if (k.s > 2) CHECK(chebyshev_stages(k.s - 1).beta < reach);
+  }
+  CHECK_THROWS_AS(chebyshev_stages(1), InvalidArgument);
+  CHECK_THROWS_AS(chebyshev_stages_for(1e9, 100), InvalidArgument);
+  CHECK_THROWS_AS(chebyshev_stages_for(std::nan("")), InvalidArgument);
+}
