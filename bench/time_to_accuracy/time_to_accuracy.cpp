@@ -15,11 +15,12 @@
 //
 // Usage: time_to_accuracy [--case elongation|shear|planar|mixed|biaxial|tumbling|all] [--out DIR] [--threads 2]
 //          [--sph-N 300,1000] [--sph-neighbours 30,60] [--sph-dt-fraction 0.5,0.2] [--sph-tol 1e-3,1e-4]
-//          [--sph-integrators euler,heun,rk4,adaptive]
+//          [--sph-integrators euler,heun,rk4,adaptive,rkc] [--sph-rkc-dt 0.05,0.1 (rkc's fixed steps)]
 //          [--sph-init fibonacci,isotropic] [--sph-pilot previous,lagged,bingham] [--sph-width adaptive,fixed]
 //          [--sph-kernel cusp,spline,wendland,wendland-c4] [--sph-richardson 2] [--sph-step initial|auto] [--sph-step-multiples on|off|both] [--bd-N 1000,10000] [--bd-dt 0.01,0.003]
-//          [--sph-configs wendland:fixed:lagged:100/200,wendland:adaptive:bingham (instead of the product;
-//           a width fixed+capK also merges sources above K neighbours: SphOptions::source_cap)] [--spectral-L 8,12,16] [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
+//          [--sph-configs wendland:fixed:lagged:100/200,wendland:adaptive:bingham:100:rkc (instead of the product;
+//           a width fixed+capK also merges sources above K neighbours: SphOptions::source_cap; a fifth
+//           field names the configuration's integrators instead of --sph-integrators)] [--spectral-L 8,12,16] [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
 // H of an SPH run is chosen from its neighbour count: a particle sees ≈ 2 N H² real + ghost sources.
 // Fixed-step SPH runs take dt = fraction × SphSolver::stable_step() of the start; in the CSV an
 // adaptive run's dt column holds −tol.
@@ -180,12 +181,14 @@ struct Grid {
   std::string sph_step_multiples = "both";
 };
 
-// The SPH (kernel, width, pilot, neighbour counts) combinations: --sph-configs if given (each
-// kernel:width:pilot[:n1/n2/...], the counts defaulting to --sph-neighbours), else the product of
-// --sph-kernel, --sph-width and --sph-pilot at --sph-neighbours.
+// The SPH (kernel, width, pilot, neighbour counts, integrators) combinations: --sph-configs if
+// given (each kernel:width:pilot[:n1/n2/...[:i1/i2/...]], the counts defaulting to
+// --sph-neighbours and the integrators to --sph-integrators), else the product of --sph-kernel,
+// --sph-width and --sph-pilot at --sph-neighbours with --sph-integrators.
 struct SphConfig {
   std::string kernel, width, pilot;
   std::vector<double> neighbours;
+  std::vector<std::string> integrators;
 };
 
 std::vector<SphConfig> sph_configs(const Grid& g) {
@@ -195,10 +198,15 @@ std::vector<SphConfig> sph_configs(const Grid& g) {
       std::vector<std::string> parts;
       std::stringstream ss(c);
       for (std::string part; std::getline(ss, part, ':');) parts.push_back(part);
-      if (parts.size() != 3 && parts.size() != 4)
-        throw std::invalid_argument("--sph-configs: " + c + " is not kernel:width:pilot[:n1/n2/...]");
-      SphConfig k{parts[0], parts[1], parts[2], g.sph_neighbours};
-      if (parts.size() == 4) {
+      if (parts.size() < 3 || parts.size() > 5)
+        throw std::invalid_argument("--sph-configs: " + c + " is not kernel:width:pilot[:n1/n2/...[:i1/i2/...]]");
+      SphConfig k{parts[0], parts[1], parts[2], g.sph_neighbours, g.sph_integrators};
+      if (parts.size() == 5) {
+        k.integrators.clear();
+        std::stringstream names(parts[4]);
+        for (std::string i; std::getline(names, i, '/');) k.integrators.push_back(i);
+      }
+      if (parts.size() >= 4) {
         k.neighbours.clear();
         std::stringstream counts(parts[3]);
         for (std::string n; std::getline(counts, n, '/');) k.neighbours.push_back(std::stod(n));
@@ -209,7 +217,7 @@ std::vector<SphConfig> sph_configs(const Grid& g) {
   }
   for (const auto& pilot : g.sph_pilot)
     for (const auto& width : g.sph_width)
-      for (const auto& kernel : g.sph_kernel) out.push_back({kernel, width, pilot, g.sph_neighbours});
+      for (const auto& kernel : g.sph_kernel) out.push_back({kernel, width, pilot, g.sph_neighbours, g.sph_integrators});
   return out;
 }
 
@@ -233,9 +241,9 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   // and as a pair's run (multiple 0) is made once, its timing kept.
   std::map<std::string, std::map<std::pair<double, std::uint32_t>, std::pair<Run, std::vector<Eigen::Matrix3d>>>> sph_runs;
   for (const double Nd : g.sph_N)
-    for (const auto& [kernel, width, pilot, neighbour_list] : sph_configs(g))
+    for (const auto& [kernel, width, pilot, neighbour_list, integrators] : sph_configs(g))
     for (const double nb : neighbour_list)
-      for (const auto& integrator : g.sph_integrators)
+      for (const auto& integrator : integrators)
         for (const double knob : integrator == "adaptive" ? g.sph_tol : integrator == "rkc" ? g.sph_rkc_dt : g.sph_dt_fraction)
           for (const auto& init : g.sph_init) {
            // One run of this configuration at n_run particles and step multiple m (0, the default

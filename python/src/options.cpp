@@ -71,7 +71,8 @@ void bind_sph_options(py::module_& m) {
         py::arg("seed") = 1, py::arg("init") = "isotropic",
         py::arg("mean_field") = "kernel", py::arg("pilot") = "previous", py::arg("source_cap") = 0.0,
         "N particles; H the mean (adaptive) or fixed kernel width in (0, pi/4]; width adaptive|fixed;\n"
-        "kernel cusp|spline|wendland|wendland-c4; search cells|projection|brute; integrator euler|heun|rk4|adaptive;\n"
+        "kernel cusp|spline|wendland|wendland-c4; search cells|projection|brute; integrator euler|heun|rk4|adaptive|rkc\n"
+        "(rkc: Runge-Kutta-Chebyshev of order 2 at a fixed dt, as many stages as stability needs);\n"
         "dt the step (the first trial step of adaptive), or \"auto\": step_safety (in (0, 1]) times the\n"
         "stable-step estimate before every step, following the widths: with step_multiple 0 full steps and a\n"
         "shortened last one before each output, with m >= 1 each output interval in equal steps, a multiple of m\n"
@@ -95,7 +96,7 @@ void bind_sph_options(py::module_& m) {
   def_choice(c, "width", &SphOptions::width, "adaptive | fixed");
   def_choice(c, "kernel", &SphOptions::kernel, "cusp | spline | wendland | wendland-c4");
   def_choice(c, "search", &SphOptions::search, "cells | projection | brute");
-  def_choice(c, "integrator", &SphOptions::integrator, "euler | heun | rk4 | adaptive");
+  def_choice(c, "integrator", &SphOptions::integrator, "euler | heun | rk4 | adaptive | rkc");
   def_choice(c, "mean_field", &SphOptions::mean_field, "kernel | particles");
   def_choice(c, "pilot", &SphOptions::pilot, "previous | fixed | lagged | bingham");
 }
