@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "kinsph/core/errors.hpp"
 #include "kinsph/solvers/sph/chebyshev_stages.hpp"
@@ -35,6 +36,34 @@ TEST_CASE("the stage polynomial is 1 + z + z^2/2 + O(z^3): a second-order step")
     CHECK(e1 / e2 == doctest::Approx(8.0).epsilon(0.02));
     CHECK(k.stage[k.s].c == doctest::Approx(1.0).epsilon(1e-12));  // the last stage is at t + dt
     for (int j = 2; j <= s; ++j) CHECK(k.stage[j].c > k.stage[j - 1].c);
+  }
+}
+
+TEST_CASE("each stage is at its own time: stage 1 is 1 + c_1 z, stage 2 is 1 + c_2 z + (c_2 z)^2/2, stage j >= 3 is e^(c_j z) to O(z^3)") {
+  // What the stage times c_j are for: a κ(t) evaluated at t + c_{j−1} dt (a wrong c_j passes the
+  // autonomous tests above). Stage j's value on y' = λy from 1 is P_j(z) = a_j + b_j T_j(w0 + w1 z).
+  for (int s : {2, 3, 6, 20}) {
+    const ChebyshevStages k = chebyshev_stages(s);
+    auto stages = [&](double z) {
+      std::vector<double> y(s + 1);
+      y[0] = 1.0;
+      y[1] = 1.0 + k.stage[1].mu_tilde * z;
+      for (int j = 2; j <= s; ++j) {
+        const ChebyshevStage& w = k.stage[j];
+        y[j] = (1 - w.mu - w.nu) * y[0] + w.mu * y[j - 1] + w.nu * y[j - 2] + w.mu_tilde * z * y[j - 1] + w.gamma_tilde * z * y[0];
+      }
+      return y;
+    };
+    const double z = 1e-2;
+    const auto a = stages(z), b = stages(z / 2);
+    CHECK(a[1] == doctest::Approx(1.0 + k.stage[1].c * z).epsilon(1e-15));
+    for (int j = 2; j <= s; ++j) {
+      const double c = k.stage[j].c;
+      const double ea = a[j] - (1 + c * z + c * c * z * z / 2), eb = b[j] - (1 + c * z / 2 + c * c * z * z / 8);
+      INFO("s = " << s << ", stage " << j << ": c = " << c << ", remainders " << ea << ", " << eb);
+      if (j == 2) CHECK(std::abs(ea) < 1e-14);  // a quadratic in z: the expansion itself
+      else CHECK(ea / eb == doctest::Approx(8.0).epsilon(0.05));  // O(z³): 8× per halving
+    }
   }
 }
 

@@ -38,6 +38,7 @@ TEST_CASE("an option that does not apply is an error naming it and why") {
       {"--width fixed --pilot lagged", "--pilot"}, {"--N 100 --N 200", "--N"},
       {"--method bd --dt auto", "--dt"},          {"--method spectral --init fibonacci", "--init"},
       {"--width adaptive --source-cap 100", "--source-cap"}, {"--method bd --source-cap 100", "--source-cap"},
+      {"--integrator rkc", "--dt"},
   };
   for (const auto& c : cases) {
     const auto r = run("run --t-end 0.01 --quiet " + c.args);

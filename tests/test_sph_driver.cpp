@@ -176,7 +176,8 @@ TEST_CASE("rkc: past Euler's limit its stages keep it stable, at the error const
   // C_2 is measured from two-stage steps, the many-stage errors must then be C_2 e3(s)/e3(2) dt²
   // within a factor 2 (the nonlinear terms of the third-order error have other constants; measured
   // 1.0–1.15). Euler at twice its limit, for scale, lets the particle noise grow.
-  const auto run = [](IntegratorKind kind, double dt) {
+  int stages = 0;  // of the last rkc run's last step
+  const auto run = [&](IntegratorKind kind, double dt) {
     SphOptions o = paper_options(2000, 0.1, dt);
     o.width = WidthMode::fixed;
     o.kernel = KernelKind::wendland;
@@ -185,6 +186,7 @@ TEST_CASE("rkc: past Euler's limit its stages keep it stable, at the error const
     SphSolver solver({4.0, Flow::shear(1.0)}, o);
     solver.on_warning = {};
     solver.advance_to(0.4);
+    stages = solver.chebyshev_stages();
     return solver.second_moment();
   };
   SphOptions probe_options = paper_options(2000, 0.1, 1e-6);
@@ -200,10 +202,11 @@ TEST_CASE("rkc: past Euler's limit its stages keep it stable, at the error const
   CHECK(e_coarse / e_fine == doctest::Approx(4.0).epsilon(0.25));  // two stages: order 2
   const double c2 = e_fine / std::pow(0.1 * limit, 2);
   for (const double factor : {6.4, 12.7}) {
-    const double dt = factor * limit;
-    const int s = chebyshev_stages_for(dt * real_stability_limit(IntegratorKind::euler) / (0.8 * limit)).s;
-    const double predicted = c2 * chebyshev_error_constant(s) / chebyshev_error_constant(2) * dt * dt;
+    // Equal steps that land on t = 0.4, so that the last one's stages are every step's.
+    const double dt = 0.4 / std::round(0.4 / (factor * limit));
     const double e = (run(IntegratorKind::rkc, dt) - exact).norm();
+    const int s = stages;
+    const double predicted = c2 * chebyshev_error_constant(s) / chebyshev_error_constant(2) * dt * dt;
     INFO(factor << "x Euler's limit, " << s << " stages: error " << e << ", predicted " << predicted);
     CHECK(s >= 6);
     CHECK(e < 2.0 * predicted);

@@ -69,6 +69,9 @@ void refuse_inapplicable(const Options& o, const std::string& method) {
       throw UsageError{"option --step-multiple: does not apply to " +
                        std::string(o.text("dt", "auto") != "auto" ? "a fixed --dt" : "--integrator adaptive") +
                        ", whose steps are not the stable-step rule's (allowed with: --dt auto and a fixed-step integrator)"};
+    if (o.text("integrator", "") == "rkc" && o.text("dt", "auto") == "auto")
+      throw UsageError{"option --integrator: rkc needs a fixed --dt, not auto (its stages, not its step, follow the "
+                       "stable step; allowed with: a fixed --dt such as 0.05, or the output interval --every)"};
     if (o.given("source-cap") && o.text("width", "") == "adaptive")
       throw UsageError{"option --source-cap: does not apply to --width adaptive, whose widths already follow the density (allowed with: --width fixed)"};
   }

@@ -236,3 +236,17 @@ def test_source_cap_is_the_cli_option_and_refused_with_adaptive_widths():
     assert 0 < np.max(np.abs(merged - plain)) < 0.05
     with pytest.raises(kinsph.InvalidArgument, match="source_cap"):
         kinsph.SPH(source_cap=150, **dict(kw, width="adaptive"))
+
+
+def test_rkc_takes_a_fixed_step_and_its_stages_follow_the_widths():
+    # integrator="rkc" (tests/test_sph_driver.cpp holds its order and error constant): at a step
+    # several times Euler's limit it takes more than two stages and stays close to Heun's run at
+    # the limit; dt="auto" is refused, as on the command line.
+    kw = dict(U=4.0, flow=kinsph.Flow.shear(1.0), N=600, H=0.15, width="fixed", kernel="wendland", init="fibonacci",
+              quiet=True)
+    limit = kinsph.SPH(dt="auto", **kw).stable_step
+    fast = kinsph.SPH(integrator="rkc", dt=6 * limit, **kw).run(0.3, every=0.1).uu
+    slow = kinsph.SPH(integrator="heun", dt="auto", **kw).run(0.3, every=0.1).uu
+    assert np.max(np.abs(fast - slow)) < 1e-3
+    with pytest.raises(kinsph.InvalidArgument, match="dt"):
+        kinsph.SPH(integrator="rkc", dt="auto", **kw)

@@ -47,6 +47,8 @@ std::string sph_signature(const SphSolver& solver) {
   // Last and only when set, so that checkpoints written without it keep their signature.
   if (o.source_cap > 0.0) s += ";source-cap=" + hex(o.source_cap);
   if (o.step_multiple > 0) s += ";step-multiple=" + std::to_string(o.step_multiple);
+  // The share of the stable step (auto steps) and so rkc's stages.
+  if (o.step_safety != SphOptions{}.step_safety) s += ";step-safety=" + hex(o.step_safety);
   return s;
 }
 

@@ -1,6 +1,8 @@
 #include "kinsph/solvers/sph/chebyshev_stages.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "kinsph/core/errors.hpp"
 

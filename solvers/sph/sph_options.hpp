@@ -49,7 +49,7 @@ struct SphOptions {
   /// current widths and drift (so the step follows the widths as they change), and the first trial
   /// step of `adaptive`. The steps land on every advance_to target (step_multiple says how).
   bool auto_step = false;
-  double step_safety = 0.8;             // in (0, 1]: 0.8 of the limit damps the particle noise (stable_step.hpp)
+  double step_safety = 0.8;             // in (0, 1]: 0.8 of the limit damps the particle noise (stable_step.hpp); rkc: its stages hold dt at this share of their interval
   /// With auto_step: 0, full steps at the limit and the last one before an advance_to target
   /// shortened to land on it; m ≥ 1, each interval to a target cut into equal steps whose number
   /// is the fewest multiple of m within the limit. The runs of an extrapolation at N, 2N, 4N with

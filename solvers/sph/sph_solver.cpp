@@ -343,7 +343,14 @@ void SphSolver::check_state(double dt) const {
   // message does not depend on the thread count.
   const auto count = static_cast<std::ptrdiff_t>(n);
   // First-stage displacement of particle id p, and whether slot k lost its position or density.
+  // rkc: the step's own displacement |Y_s − Y_0| (kx_[1] holds Y_s): a long step's first-stage
+  // rates carry the stiff jitter its stages damp.
+  const bool chebyshev = options_.integrator == IntegratorKind::rkc;
   auto displacement = [&](std::ptrdiff_t p) {
+    if (chebyshev) {
+      const double dx = kx_[1][p] - ux0_[p], dy = ky_[1][p] - uy0_[p], dz = kz_[1][p] - uz0_[p];
+      return std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
     return dt * std::sqrt(kx_[0][p] * kx_[0][p] + ky_[0][p] * ky_[0][p] + kz_[0][p] * kz_[0][p]);
   };
   auto off_sphere = [&](std::ptrdiff_t k) {
@@ -367,10 +374,12 @@ void SphSolver::check_state(double dt) const {
     std::ostringstream os;
     os.precision(6);
     os << "SPH run diverged at step " << steps_ + 1 << " (t = " << t_ << ", dt = " << dt << "): particle " << fast
-       << " would move by dt*|du/dt| = " << displacement(fast)
+       << (chebyshev ? " moved by |u(t + dt) - u(t)| = " : " would move by dt*|du/dt| = ") << displacement(fast)
        << " rad in one step (more than pi/2); likely cause: dt too large for the flow or Brownian rates (estimated "
           "stable step "
-       << stable_step() << "). The last good state is kept.";
+       << stable_step();
+    if (chebyshev) os << " for two stages; this step took " << chebyshev_stages_;
+    os << "). The last good state is kept.";
     throw RuntimeFailure(os.str());
   }
   if (broken < count) {
@@ -478,6 +487,7 @@ void SphSolver::chebyshev_step(double dt) {
   const double euler_limit = stable_step_estimate(options_.kernel, IntegratorKind::euler, h_min, drift_rate_bound());
   const ChebyshevStages k = chebyshev_stages_for(dt * real_stability_limit(IntegratorKind::euler) /
                                                  (options_.step_safety * euler_limit));
+  chebyshev_stages_ = k.s;
   const std::size_t n = store_.size();
   // kx_[0]: F(Y_0); kx_[1], kx_[2]: the positions Y_{j−1}, Y_{j−2}; all by particle id.
   auto stage = [&](int j) {
@@ -486,8 +496,10 @@ void SphSolver::chebyshev_step(double dt) {
     for_each_index(n, n >= light_loop_parallel_from, [&](std::size_t slot) {
       const std::uint32_t p = store_.id[slot];
       if (j == 1) {
+        // Y_{j−1} = Y_{j−2} = Y_0: stage 1 weighs them by 0, and a value left from a failed step
+        // (NaN) must not be multiplied in.
         kx_[0][p] = store_.vx[slot], ky_[0][p] = store_.vy[slot], kz_[0][p] = store_.vz[slot];
-        kx_[1][p] = ux0_[p], ky_[1][p] = uy0_[p], kz_[1][p] = uz0_[p];  // Y_0, the Y_{j−2} of stage 2
+        kx_[1][p] = kx_[2][p] = ux0_[p], ky_[1][p] = ky_[2][p] = uy0_[p], kz_[1][p] = kz_[2][p] = uz0_[p];
       }
       const double px = keep * ux0_[p] + w.mu * kx_[1][p] + w.nu * kx_[2][p] + own * store_.vx[slot] + first * kx_[0][p];
       const double py = keep * uy0_[p] + w.mu * ky_[1][p] + w.nu * ky_[2][p] + own * store_.vy[slot] + first * ky_[0][p];

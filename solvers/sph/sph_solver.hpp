@@ -56,6 +56,8 @@ class SphSolver final : public Solver {
   double next_step_size() const noexcept { return dt_next_; }
   /// Rejected steps of the adaptive integrator so far.
   std::uint64_t rejected_steps() const noexcept { return rejected_; }
+  /// Stages of the last `rkc` step (0 before one): the fewest that its stability needed.
+  int chebyshev_stages() const noexcept { return chebyshev_stages_; }
 
   SphState state() const;
   /// Replace the evolving state. InvalidArgument("state.<field>") unless it fits these options
@@ -80,8 +82,9 @@ class SphSolver final : public Solver {
   double choose_step(double dt_max);
   double step_fixed(double dt_max);  // returns the step taken
   void step_adaptive(double t_limit);
-  void chebyshev_step(double dt);  // IntegratorKind::rkc
-  double drift_rate_bound() const;  // μ_max − μ_min of sym(κ + 3U S), the drift's fastest rate  // second-order Runge–Kutta–Chebyshev, stages from the stable step
+  void chebyshev_step(double dt);   // IntegratorKind::rkc: Runge–Kutta–Chebyshev, stages from the stable step
+  double drift_rate_bound() const;  // μ_max − μ_min of sym(κ + 3U S), the drift's fastest rate
+  int chebyshev_stages_ = 0;        // of the last rkc step
   Eigen::Matrix3d mean_field_moment() const;
 
   DoiModel model_;
