@@ -3,8 +3,8 @@
 // Hundsdorfer & Sommeijer 1990): s stages whose stability polynomial
 //   P_s(z) = a_s + b_s T_s(w0 + w1 z),  w0 = 1 + ε/s²,  w1 = T_s'(w0)/T_s''(w0),
 // with T_s the Chebyshev polynomial, is 1 + z + z²/2 + O(z³) (second order) and bounded by 1 on
-// the real interval [−β(s), 0], β(s) = (1 + w0)/w1 ≈ 0.653 s² for the damping ε = 2/13 (|P_s| ≤
-// a_s + b_s ≈ 1 − ε/3 inside it). The stable step thus grows as s², at s evaluations: for a
+// the real interval [−β(s), 0], β(s) = (1 + w0)/w1 ≈ 0.653 s² for the damping ε = 2/13 (away from
+// z = 0 its extrema inside the interval reach a_s + b_s ≈ 1 − ε/3). The stable step thus grows as s², at s evaluations: for a
 // stiff, real-spectrum diffusion term it is ≈ 0.33 s times Euler's step per evaluation.
 //
 // The stages, for y' = F(t, y), Y_0 = y_n:

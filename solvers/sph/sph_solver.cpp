@@ -478,10 +478,12 @@ double SphSolver::step_fixed(double dt) {
 }
 
 void SphSolver::chebyshev_step(double dt) {
-  // RKC2 (solvers/sph/chebyshev_stages.hpp), each stage pulled back onto the sphere as the other
-  // integrators' are (a retraction that keeps the order). The stages: the fewest whose real
-  // stability interval holds dt·ρ at the step safety, ρ = 2 / Euler's stable step at this
-  // state's smallest width and drift (solvers/sph/stable_step.hpp).
+  // RKC2 (solvers/sph/chebyshev_stages.hpp). The stages stay in R³ (kx_[1], kx_[2]) and the field
+  // is evaluated at their projections onto the sphere, which the store holds: an ordinary
+  // Runge–Kutta method for the field extended as F(u/|u|), which keeps |u|, so only the step's
+  // result is pulled back. The stages: the fewest whose real stability interval holds dt·ρ at the
+  // step safety, ρ = 2 / Euler's stable step at this state's smallest width and drift
+  // (solvers/sph/stable_step.hpp).
   evaluate_rates(t_);
   const double h_min = *std::min_element(store_.h().begin(), store_.h().end());
   const double euler_limit = stable_step_estimate(options_.kernel, IntegratorKind::euler, h_min, drift_rate_bound());
