@@ -4,34 +4,21 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <vector>
 
 #include "kinsph/core/errors.hpp"
 #include "kinsph/solvers/sph/chebyshev_stages.hpp"
+#include "tests/chebyshev_support.hpp"
 
 using namespace kinsph;
 
-namespace {
-
-// One step of the stage recurrence on y' = λy from y = 1: P_s(z).
-double step_factor(const ChebyshevStages& k, double z) {
-  double y0 = 1.0, before = 1.0, last = 1.0 + k.stage[1].mu_tilde * z;
-  for (int j = 2; j <= k.s; ++j) {
-    const ChebyshevStage& w = k.stage[j];
-    const double y = (1.0 - w.mu - w.nu) * y0 + w.mu * last + w.nu * before + w.mu_tilde * z * last + w.gamma_tilde * z * y0;
-    before = last;
-    last = y;
-  }
-  return last;
-}
-
-}  // namespace
+using kinsph_test::chebyshev_stage_values;
+using kinsph_test::chebyshev_step_factor;
 
 TEST_CASE("the stage polynomial is 1 + z + z^2/2 + O(z^3): a second-order step") {
   for (int s : {2, 3, 5, 10, 40}) {
     const ChebyshevStages k = chebyshev_stages(s);
     // The local error P(z) − e^z is c z³ + O(z⁴): halving z divides it by 8 to O(z).
-    const double e1 = step_factor(k, -1e-2) - std::exp(-1e-2), e2 = step_factor(k, -5e-3) - std::exp(-5e-3);
+    const double e1 = chebyshev_step_factor(k, -1e-2) - std::exp(-1e-2), e2 = chebyshev_step_factor(k, -5e-3) - std::exp(-5e-3);
     INFO("s = " << s << ": local errors " << e1 << ", " << e2);
     CHECK(e1 / e2 == doctest::Approx(8.0).epsilon(0.02));
     CHECK(k.stage[k.s].c == doctest::Approx(1.0).epsilon(1e-12));  // the last stage is at t + dt
@@ -44,18 +31,8 @@ TEST_CASE("each stage is at its own time: stage 1 is 1 + c_1 z, stage 2 is 1 + c
   // autonomous tests above). Stage j's value on y' = λy from 1 is P_j(z) = a_j + b_j T_j(w0 + w1 z).
   for (int s : {2, 3, 6, 20}) {
     const ChebyshevStages k = chebyshev_stages(s);
-    auto stages = [&](double z) {
-      std::vector<double> y(s + 1);
-      y[0] = 1.0;
-      y[1] = 1.0 + k.stage[1].mu_tilde * z;
-      for (int j = 2; j <= s; ++j) {
-        const ChebyshevStage& w = k.stage[j];
-        y[j] = (1 - w.mu - w.nu) * y[0] + w.mu * y[j - 1] + w.nu * y[j - 2] + w.mu_tilde * z * y[j - 1] + w.gamma_tilde * z * y[0];
-      }
-      return y;
-    };
     const double z = 1e-2;
-    const auto a = stages(z), b = stages(z / 2);
+    const auto a = chebyshev_stage_values(k, z), b = chebyshev_stage_values(k, z / 2);
     CHECK(a[1] == doctest::Approx(1.0 + k.stage[1].c * z).epsilon(1e-15));
     for (int j = 2; j <= s; ++j) {
       const double c = k.stage[j].c;
@@ -72,12 +49,12 @@ TEST_CASE("|P_s| <= 1 on [-beta(s), 0] and not beyond; beta(s) -> 0.6534 s^2") {
   for (int s : {2, 3, 4, 6, 10, 25, 100, 400}) {
     const ChebyshevStages k = chebyshev_stages(s);
     double worst = 0.0;
-    for (int i = 0; i <= 20000; ++i) worst = std::max(worst, std::abs(step_factor(k, -k.beta * i / 20000.0)));
+    for (int i = 0; i <= 20000; ++i) worst = std::max(worst, std::abs(chebyshev_step_factor(k, -k.beta * i / 20000.0)));
     INFO("s = " << s << ", beta " << k.beta);
     CHECK(worst <= 1.0 + 1e-12);
     // Past the interval T_s grows like a Chebyshev polynomial outside [−1, 1]: 20 % out, every
     // s here amplifies.
-    CHECK(std::abs(step_factor(k, -1.2 * k.beta)) > 1.0);
+    CHECK(std::abs(chebyshev_step_factor(k, -1.2 * k.beta)) > 1.0);
     CHECK(k.beta > previous);
     previous = k.beta;
   }

@@ -10,6 +10,7 @@
 #include "kinsph/solvers/sph/sph_solver.hpp"
 #include "kinsph/core/errors.hpp"
 #include "kinsph/core/exact_elongation.hpp"
+#include "tests/chebyshev_support.hpp"
 #include "tests/particle_positions_support.hpp"
 
 using namespace kinsph;
@@ -153,16 +154,7 @@ namespace {
 // The local error constant of s Chebyshev stages on y' = λy: P_s(z) = 1 + z + z²/2 + (e3 + 1/6) z³ + …
 double chebyshev_error_constant(int s) {
   const ChebyshevStages k = chebyshev_stages(s);
-  auto factor = [&](double z) {
-    double y0 = 1.0, before = 1.0, last = 1.0 + k.stage[1].mu_tilde * z;
-    for (int j = 2; j <= s; ++j) {
-      const ChebyshevStage& w = k.stage[j];
-      const double y = (1 - w.mu - w.nu) * y0 + w.mu * last + w.nu * before + w.mu_tilde * z * last + w.gamma_tilde * z * y0;
-      before = last;
-      last = y;
-    }
-    return last;
-  };
+  const auto factor = [&](double z) { return kinsph_test::chebyshev_step_factor(k, z); };
   const double z = 1e-3;  // odd part of (P − 1 − z − z²/2)/z³: the z⁴ term cancels
   return 0.5 * ((factor(z) - 1 - z - z * z / 2) / (z * z * z) + (factor(-z) - 1 + z - z * z / 2) / (-z * z * z)) - 1.0 / 6;
 }

@@ -305,17 +305,15 @@ void SphSolver::set_stage_positions(double dt, std::span<const double> weights, 
   });
 }
 
-double SphSolver::drift_rate_bound() const {
+double SphSolver::stable_step() const { return stable_step_of(options_.integrator); }
+
+double SphSolver::stable_step_of(IntegratorKind integrator) const {
+  const double h_min = store_.empty() ? options_.H : *std::min_element(store_.h().begin(), store_.h().end());
   // The drift M·u − (u·M·u)u contracts fastest near the leading eigenvector of sym(M), at the
   // rate μ_max − μ_min of sym(M) (the antisymmetric part only rotates: imaginary eigenvalues).
   const Eigen::Matrix3d sym = 0.5 * (drift_matrix_ + drift_matrix_.transpose());
   const Eigen::Vector3d mu = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sym, Eigen::EigenvaluesOnly).eigenvalues();
-  return mu(2) - mu(0);
-}
-
-double SphSolver::stable_step() const {
-  const double h_min = store_.empty() ? options_.H : *std::min_element(store_.h().begin(), store_.h().end());
-  return stable_step_estimate(options_.kernel, options_.integrator, h_min, drift_rate_bound());
+  return stable_step_estimate(options_.kernel, integrator, h_min, mu(2) - mu(0));
 }
 
 void SphSolver::maybe_warn_step(double dt) {
@@ -485,10 +483,8 @@ void SphSolver::chebyshev_step(double dt) {
   // step safety, ρ = 2 / Euler's stable step at this state's smallest width and drift
   // (solvers/sph/stable_step.hpp).
   evaluate_rates(t_);
-  const double h_min = *std::min_element(store_.h().begin(), store_.h().end());
-  const double euler_limit = stable_step_estimate(options_.kernel, IntegratorKind::euler, h_min, drift_rate_bound());
   const ChebyshevStages k = chebyshev_stages_for(dt * real_stability_limit(IntegratorKind::euler) /
-                                                 (options_.step_safety * euler_limit));
+                                                 (options_.step_safety * stable_step_of(IntegratorKind::euler)));
   chebyshev_stages_ = k.s;
   const std::size_t n = store_.size();
   // kx_[0]: F(Y_0); kx_[1], kx_[2]: the positions Y_{j−1}, Y_{j−2}; all by particle id.

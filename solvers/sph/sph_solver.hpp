@@ -83,7 +83,7 @@ class SphSolver final : public Solver {
   double step_fixed(double dt_max);  // returns the step taken
   void step_adaptive(double t_limit);
   void chebyshev_step(double dt);   // IntegratorKind::rkc: Runge–Kutta–Chebyshev, stages from the stable step
-  double drift_rate_bound() const;  // μ_max − μ_min of sym(κ + 3U S), the drift's fastest rate
+  double stable_step_of(IntegratorKind integrator) const;  // stable_step() as if for that integrator
   int chebyshev_stages_ = 0;        // of the last rkc step
   Eigen::Matrix3d mean_field_moment() const;
 
