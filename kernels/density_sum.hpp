@@ -150,7 +150,9 @@ void query_group_sum(const Search& search, pair_sums::RangeFunction sum_range,
   // that cannot for this group (it says so), or names more ranges than fit, leaves it to the
   // per-query walks and merges below.
   if constexpr (GroupNeighbourSearch<Search>) {
-    SlotRange ranges[2 * capacity]{};
+    // Not zeroed: only ranges[0, n) are read, and clearing its 2 KB (`rep stos`) was a third of
+    // this function's time in a merged step of N = 2000 (~120 pairs a query).
+    SlotRange ranges[2 * capacity];
     std::size_t n = 0;
     bool overflow = false;
     const bool found = search.for_each_candidate_range_of_group(u, group, [&](std::size_t begin, std::size_t end) {
@@ -198,11 +200,17 @@ inline void tangent_gradient(const pair_sums::Sums& s, double ux, double uy, dou
 /// AVX-512 and AVX2); the last, short group, or a set without groups, takes each query alone.
 /// The grouping depends on k alone, never on the thread. Dynamic chunks: neighbour counts vary a
 /// lot across a nematic state. write(k, sums) returns the query's pairs; integer pair counts make
-/// the only cross-thread reduction order-independent.
-template <class Search, class AtQuery, class Write>
+/// the only cross-thread reduction order-independent. prefetch(k), where given, is called with
+/// the first query of the next group before a group's sums: queries read through a permutation
+/// (the point sums) are a cache miss each on the thread that did not write them, which a group's
+/// sums (~1 µs) hide when fetched a group ahead.
+struct NoPrefetch {
+  void operator()(std::ptrdiff_t) const noexcept {}
+};
+template <class Search, class AtQuery, class Write, class Prefetch = NoPrefetch>
 std::uint64_t sum_in_groups(const Search& search, pair_sums::RangeFunction sum_range,
                             pair_sums::GroupRangeFunction sum_group, const pair_sums::Sources& src, std::ptrdiff_t n,
-                            AtQuery at_query, Write write) {
+                            AtQuery at_query, Write write, Prefetch prefetch = {}) {
   constexpr auto group = static_cast<std::ptrdiff_t>(pair_sums::group_size);
   const std::ptrdiff_t groups = (n + group - 1) / group;
   std::uint64_t pairs = 0;
@@ -219,6 +227,7 @@ std::uint64_t sum_in_groups(const Search& search, pair_sums::RangeFunction sum_r
     }
     double u[3 * pair_sums::group_size];
     for (std::ptrdiff_t q = 0; q < group; ++q) at_query(first + q, u[3 * q], u[3 * q + 1], u[3 * q + 2]);
+    if (first + 2 * group <= n) prefetch(first + group);
     pair_sums::Sums s[pair_sums::group_size];
     query_group_sum(search, sum_range, sum_group, src, u, s);
     for (std::ptrdiff_t q = 0; q < group; ++q) pairs += write(first + q, s[q]);
@@ -309,7 +318,11 @@ std::uint64_t DensityEstimator::run_at_points(const Search& search, const Partic
         const Eigen::Vector3d& u = points[order[k]];
         ux = u.x(), uy = u.y(), uz = u.z();
       },
-      [&](std::ptrdiff_t k, const pair_sums::Sums& s) { return write(order[k], s); });
+      [&](std::ptrdiff_t k, const pair_sums::Sums& s) { return write(order[k], s); },
+      [&](std::ptrdiff_t k) {
+        for (std::ptrdiff_t q = 0; q < static_cast<std::ptrdiff_t>(pair_sums::group_size); ++q)
+          __builtin_prefetch(points[order[k + q]].data());
+      });
 }
 
 template <class Search>

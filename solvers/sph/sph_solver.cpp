@@ -91,14 +91,17 @@ bool SphSolver::merged_density_and_gradient() {
   run_x_.clear(), run_y_.clear(), run_z_.clear();
   merged_mass_.clear();
   query_points_.resize(n);
-  bool finite = true;
+  // One sum tells whether every coordinate is finite, with no branch per particle: a NaN or ±inf
+  // carries through it, and unit vectors cannot overflow it (huge finite ones that do take the
+  // plain path too, whose build checks them).
+  double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     query_points_[i] = {store_.x[i], store_.y[i], store_.z[i]};
-    finite = finite && std::isfinite(store_.x[i] + store_.y[i] + store_.z[i]);
+    sum += store_.x[i] + store_.y[i] + store_.z[i];
   }
   // A lost position goes to the plain path, whose build names the particle (the merged store's
   // would name a merged source).
-  if (!finite) return false;
+  if (!std::isfinite(sum)) return false;
   // Runs of the locality order (u and −u folded together: a member is taken on the first's side).
   const std::span<const std::uint32_t> order = locality_.sort(query_points_);
   for (std::size_t a = 0; a < n;) {
