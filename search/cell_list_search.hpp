@@ -20,7 +20,11 @@
 //  * A class of at most 128 members (the wide kernels of a sparse region, every class of a
 //    small N) is one slot range: walking its ≤ 50 rows of mostly empty cells cost more than the
 //    dot products of its members (measured: 128 is ~5% faster per step than none at N = 10³–10⁴,
-//    ≤ 2% at 10⁵; 256 and 512 are slower).
+//    ≤ 2% at 10⁵; 256 and 512 are slower). So is a class whose grid one window mostly covers
+//    (more than 60 % of its cells; a window meets at most 5 along an axis): the rows would name
+//    most of its slots anyway, in up to 50 ranges a side. That is the merged sources of a peaked
+//    state (section 6 of docs/benchmarks.md: ~215 in a 6 × 6 × 1 grid at N = 2000, 69 %), where
+//    one range made a step 5 % faster; at N = 4000 (~460 in 9 × 9 × 2, 31 %) it made none.
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -140,12 +144,14 @@ class CellListSearch {
     double reach = 0.0;
     std::size_t first_cell = 0;
     std::size_t cells = 0;
-    bool flat = false;  // at most flat_class_members members: queried as one range
+    bool flat = false;  // few members, or a grid within one window: queried as one range
     std::size_t slot_begin = 0, slot_end = 0;
   };
 
   // Members up to which a class is handed to the sums whole (header comment).
   static constexpr std::size_t flat_class_members = 128;
+  // ... or whose grid one window covers more of than this share (header comment).
+  static constexpr double flat_class_coverage = 0.6;
 
   // Whether the window of half-width reach around q meets the class's grid box.
   static bool box_near(const Grid& g, double q0, double q1, double q2) noexcept {
