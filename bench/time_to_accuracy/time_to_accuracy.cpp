@@ -13,14 +13,7 @@
 // no other run of the method is both cheaper and more accurate) and prints, per case, the cheapest
 // run of each method that reaches each error level.
 //
-// Usage: time_to_accuracy [--case elongation|shear|planar|mixed|biaxial|tumbling|all] [--out DIR] [--threads 2]
-//          [--sph-N 300,1000] [--sph-neighbours 30,60] [--sph-dt-fraction 0.5,0.2] [--sph-tol 1e-3,1e-4]
-//          [--sph-integrators euler,heun,rk4,adaptive,rkc] [--sph-rkc-dt 0.05,0.1 (rkc's fixed steps)]
-//          [--sph-init fibonacci,isotropic] [--sph-pilot previous,lagged,bingham] [--sph-width adaptive,fixed]
-//          [--sph-kernel cusp,spline,wendland,wendland-c4] [--sph-richardson 2] [--sph-step initial|auto] [--sph-step-multiples on|off|both] [--bd-N 1000,10000] [--bd-dt 0.01,0.003]
-//          [--sph-configs wendland:fixed:lagged:100/200,wendland:adaptive:bingham:100:rkc (instead of the product;
-//           a width fixed+capK also merges sources above K neighbours: SphOptions::source_cap; a fifth
-//           field names the configuration's integrators instead of --sph-integrators)] [--spectral-L 8,12,16] [--levels 1e-2,3e-3,1e-3] [--case custom --U 3 --kappa k11,...,k33 --t-end 6]
+// Usage: time_to_accuracy --help (the options, below).
 // H of an SPH run is chosen from its neighbour count: a particle sees ≈ 2 N H² real + ghost sources.
 // Fixed-step SPH runs take dt = fraction × SphSolver::stable_step() of the start; in the CSV an
 // adaptive run's dt column holds −tol.
@@ -448,6 +441,27 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   std::fflush(stdout);
 }
 
+constexpr const char* usage = R"(usage: time_to_accuracy [OPTIONS]   (every list is comma-separated)
+  --case elongation|shear|planar|mixed|biaxial|tumbling|all, or custom with --U, --kappa, --t-end
+  --out DIR                 CSVs: runs_<case>.csv, pareto_<case>.csv (default .)
+  --threads T               OpenMP threads of every run (default 2)
+  --levels 1e-2,3e-3,...    error levels of the printed table
+SPH (the product of the lists, or --sph-configs):
+  --sph-N 300,1000          particles; --sph-neighbours 30,60: 2NH^2, which sets H
+  --sph-integrators euler,heun,rk4,adaptive,rkc
+  --sph-dt-fraction 0.5,0.2 step as a share of the stable step (fixed-step integrators)
+  --sph-tol 1e-3,1e-4       local error tolerances (adaptive); --sph-rkc-dt 0.05,0.1: rkc's fixed steps
+  --sph-step initial|auto   the step from the start's stable step, or from the current one every step
+  --sph-init fibonacci,isotropic   --sph-pilot previous,lagged,bingham   --sph-width adaptive,fixed
+  --sph-kernel cusp,spline,wendland,wendland-c4
+  --sph-richardson R        also run each N at R N and extrapolate the pair (R = 2: and the triple N, 2N, 4N)
+  --sph-step-multiples on|off|both   pairs and triples in equal steps in the ratio of N, at the default rule, or both
+  --sph-configs kernel:width:pilot[:n1/n2/...[:i1/i2/...]],...   instead of the product; a width
+                            fixed+capK merges sources above K neighbours (SphOptions::source_cap)
+BD and spectral:
+  --bd-N 1000,10000  --bd-dt 0.01,0.003  --spectral-L 8,12,16
+)";
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -458,7 +472,11 @@ int main(int argc, char** argv) {
     int threads = 2;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
-      if (i + 1 >= argc) throw std::invalid_argument("option " + a + " needs a value");
+      if (a == "--help" || a == "-h") {
+        std::fputs(usage, stdout);
+        return 0;
+      }
+      if (i + 1 >= argc) throw std::invalid_argument("option " + a + " needs a value (--help lists them)");
       const std::string v = argv[++i];
       if (a == "--case") which = v;
       else if (a == "--out") out_dir = v;
@@ -498,7 +516,7 @@ int main(int argc, char** argv) {
       else if (a == "--spectral-L") g.spectral_L = numbers(v);
       else if (a == "--sph-configs") g.sph_configs = split(v);
       else if (a == "--levels") g.levels = numbers(v);
-      else throw std::invalid_argument("unknown option " + a);
+      else throw std::invalid_argument("unknown option " + a + " (--help lists them)");
     }
     if (which != "all" && which != "elongation" && which != "shear" && which != "planar" && which != "mixed" &&
         which != "biaxial" && which != "tumbling" && which != "custom")
