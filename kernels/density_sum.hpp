@@ -116,10 +116,11 @@ namespace density_detail {
 template <class Search>
 pair_sums::Sums query_sum(const Search& search, pair_sums::RangeFunction sum_range, const pair_sums::Sources& src,
                           double ux, double uy, double uz) {
-  // 64 ranges cover a query of the cell list (6–30 ranges measured) without a flush; not
-  // zeroed, as in query_group_sum (only ranges[0, count) is read).
+  // 64 ranges cover a query of the cell list (6–30 ranges measured) without a flush; zeroing
+  // them (1 KB) costs a few stores and keeps GCC's maybe-uninitialized analysis quiet under
+  // the sanitizers (-Werror), which otherwise loses track of `count` through the search's callback.
   constexpr std::size_t capacity = 64;
-  SlotRange ranges[capacity];
+  SlotRange ranges[capacity]{};
   std::size_t count = 0;
   pair_sums::Sums s;
   search.for_each_candidate_range(ux, uy, uz, [&](std::size_t b, std::size_t e) {
