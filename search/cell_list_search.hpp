@@ -20,11 +20,14 @@
 //  * A class of at most 128 members (the wide kernels of a sparse region, every class of a
 //    small N) is one slot range: walking its ≤ 50 rows of mostly empty cells cost more than the
 //    dot products of its members (measured: 128 is ~5% faster per step than none at N = 10³–10⁴,
-//    ≤ 2% at 10⁵; 256 and 512 are slower). So is a class whose grid one window mostly covers
-//    (more than 60 % of its cells; a window meets at most 5 along an axis): the rows would name
-//    most of its slots anyway, in up to 50 ranges a side. That is the merged sources of a peaked
-//    state (section 6 of docs/benchmarks.md: ~215 in a 6 × 6 × 1 grid at N = 2000, 69 %), where
-//    one range made a step 5 % faster; at N = 4000 (~460 in 9 × 9 × 2, 31 %) it made none.
+//    ≤ 2% at 10⁵; 256 and 512 are slower). So is a class whose grid is small against one window
+//    (a window meets at most 5 cells along an axis; more than 60 % of the grid's cells by that
+//    bound): its rows would name most of its slots anyway, in several ranges a side merged with
+//    the ghost side's. That is the merged sources of a peaked state (section 6 of
+//    docs/benchmarks.md: ~215 in a 6 × 6 × 1 grid at N = 2000, 69 % by the bound, 44 % on
+//    average over a window's positions), where one range made a step 5 % faster; at N = 4000
+//    (~460 in 9 × 9 × 2, 31 %) it made none. A large class in so small a grid lies within a few
+//    supports: its queries keep most of it, and pass 2 outweighs the extra support tests.
 #include <algorithm>
 #include <array>
 #include <cstddef>
