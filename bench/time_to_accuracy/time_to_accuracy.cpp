@@ -441,25 +441,35 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   std::fflush(stdout);
 }
 
-constexpr const char* usage = R"(usage: time_to_accuracy [OPTIONS]   (every list is comma-separated)
-  --case elongation|shear|planar|mixed|biaxial|tumbling|all, or custom with --U, --kappa, --t-end
-  --out DIR                 CSVs: runs_<case>.csv, pareto_<case>.csv (default .)
-  --threads T               OpenMP threads of every run (default 2)
-  --levels 1e-2,3e-3,...    error levels of the printed table
-SPH (the product of the lists, or --sph-configs):
-  --sph-N 300,1000          particles; --sph-neighbours 30,60: 2NH^2, which sets H
-  --sph-integrators euler,heun,rk4,adaptive,rkc
-  --sph-dt-fraction 0.5,0.2 step as a share of the stable step (fixed-step integrators)
-  --sph-tol 1e-3,1e-4       local error tolerances (adaptive); --sph-rkc-dt 0.05,0.1: rkc's fixed steps
-  --sph-step initial|auto   the step from the start's stable step, or from the current one every step
-  --sph-init fibonacci,isotropic   --sph-pilot previous,lagged,bingham   --sph-width adaptive,fixed
-  --sph-kernel cusp,spline,wendland,wendland-c4
-  --sph-richardson R        also run each N at R N and extrapolate the pair (R = 2: and the triple N, 2N, 4N)
-  --sph-step-multiples on|off|both   pairs and triples in equal steps in the ratio of N, at the default rule, or both
-  --sph-configs kernel:width:pilot[:n1/n2/...[:i1/i2/...]],...   instead of the product; a width
-                            fixed+capK merges sources above K neighbours (SphOptions::source_cap)
+constexpr const char* usage = R"(usage: time_to_accuracy [OPTIONS]   (lists are comma-separated; defaults in brackets)
+  --case C                  elongation|shear|planar|mixed|biaxial|tumbling|all [all], or custom:
+                            --U [4], --kappa k11,k12,...,k33 (9 numbers, row-major, traceless) [shear 1], --t-end [10]
+  --out DIR                 CSVs runs_<case>.csv and pareto_<case>.csv [.]
+  --threads T               OpenMP threads of every run [2]
+  --levels L,...            error levels of the printed table [1e-2,3e-3,1e-3]
+  -h, --help                this text
+SPH (every combination of the lists, or --sph-configs):
+  --sph-N N,...             particles [300,1000,3000]
+  --sph-neighbours K,...    2NH^2, which sets H [30,60]
+  --sph-integrators I,...   euler|heun|rk4|adaptive|rkc [euler,heun]
+  --sph-dt-fraction F,...   the step as a share of the stable step, fixed-step integrators but rkc [0.5,0.2]
+  --sph-tol T,...           local error tolerances of adaptive [1e-3,1e-4]
+  --sph-rkc-dt D,...        rkc's fixed steps [0.05,0.1]
+  --sph-step initial|auto   that share of the start's stable step, or of the current one before every step [initial]
+  --sph-init I,...          fibonacci|isotropic [fibonacci]
+  --sph-pilot P,...         previous|fixed|lagged|bingham [previous]
+  --sph-width W,...         adaptive|fixed [adaptive]
+  --sph-kernel K,...        cusp|spline|wendland|wendland-c4 [cusp]
+  --sph-richardson R        > 1: each run also at R N, the pair extrapolated in 1/N; with R = 2, where
+                            --sph-N holds 2N too, the triple (N, 2N, 4N) as well [0: off]
+  --sph-step-multiples M    with --sph-step auto, a whole R and a fixed-step integrator but rkc: the runs
+                            of a pair or triple in equal steps whose counts are in the ratio of N (on),
+                            at the default step rule (off), or both [both]
+  --sph-configs C,...       kernel:width:pilot[:n1/n2/...[:i1/i2/...]] instead of the product (the
+                            neighbour counts and integrators of that configuration); a width fixed+capK
+                            merges sources above K neighbours (SphOptions::source_cap)
 BD and spectral:
-  --bd-N 1000,10000  --bd-dt 0.01,0.003  --spectral-L 8,12,16
+  --bd-N N,... [1000,10000,100000]   --bd-dt D,... [0.01,0.003]   --spectral-L L,... (even) [none]
 )";
 
 }  // namespace
