@@ -123,13 +123,14 @@ void CellListSearch::counting_sort(const search_detail::WidthClasses& wc, std::s
     Grid& g = grid_[k];
     g.slot_begin = cell_start_[g.first_cell];
     g.slot_end = cell_start_[g.first_cell + g.cells];
+    g.flat = false;
+    if (g.cells == 0) continue;
     // At most this share of the grid's cells meets one window (window_cells along an axis at
     // most; fewer near the grid's edge).
     constexpr double window_cells = 2 * cells_per_reach + 1;
     double coverage = 1.0;
-    if (g.cells > 0)
-      for (int d = 0; d < 3; ++d) coverage *= std::min(1.0, window_cells / g.n[d]);
-    g.flat = g.cells > 0 && (members_[k] <= flat_class_members || coverage > flat_class_coverage);
+    for (int d = 0; d < 3; ++d) coverage *= std::min(1.0, window_cells / g.n[d]);
+    g.flat = members_[k] <= flat_class_members || coverage > flat_class_coverage;
   }
 }
 
