@@ -71,19 +71,21 @@ TEST_CASE("--accuracy with --method sph fills N, H, kernel, widths, pilot, integ
   CHECK(j["parameters"]["kernel"] == "wendland");
   CHECK(j["parameters"]["width"] == "adaptive");
   CHECK(j["parameters"]["pilot"] == "bingham");
-  CHECK(j["parameters"]["integrator"] == "heun");
-  CHECK(j["parameters"]["dt"] == "auto");
+  CHECK(j["parameters"]["integrator"] == "rkc");
+  CHECK(j["parameters"]["dt"].get<double>() == doctest::Approx(expected.sph.dt).epsilon(1e-12));
   CHECK(j["parameters"]["init"] == "fibonacci");
   CHECK(j["parameters"]["accuracy"].get<double>() == 1e-2);
   CHECK(j["accuracy_predicted_rms_error"].get<double>() == doctest::Approx(expected.predicted_rms_error).epsilon(1e-12).scale(0));
-  // An explicit --N stands, and the width follows it at the preset's neighbour count, 2NH² = 100;
-  // an explicit --kernel stands too.
+  // An explicit --N stands, and the width and RKC2's step follow it (2NH² = 100 neighbours,
+  // sph_preset_step); an explicit --kernel stands too.
   REQUIRE(run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --accuracy 1e-2 --N 600 --kernel cusp --quiet "
               "--summary " + kScratch + "/s.json")
               .status == 0);
   j = summary();
   CHECK(j["parameters"]["N"].get<double>() == 600.0);
   CHECK(j["parameters"]["H"].get<double>() == doctest::Approx(std::sqrt(100.0 / 1200.0)).epsilon(1e-12));
+  CHECK(j["parameters"]["dt"].get<double>() ==
+        doctest::Approx(kinsph::sph_preset_step(600, kinsph::sph_step_rate(model, 0.5))).epsilon(1e-12));
   CHECK(j["parameters"]["kernel"] == "cusp");
 }
 

@@ -23,19 +23,55 @@
 
 using namespace kinsph;
 
-TEST_CASE("the preset's configuration keeps K = 2NH² = 100 neighbours, widths capped at π/4") {
+TEST_CASE("the preset's configuration keeps K = 2NH² = 100 neighbours, widths capped at π/4, RKC2 at its step") {
+  const DoiModel model{4.0, Flow::shear(1.0)};
+  const double rate = sph_step_rate(model, 10.0);
+  CHECK(rate == doctest::Approx(6.0 + 1.0 + 8.0));  // 6 + ‖κ‖_F + 2U
   for (const std::size_t N : {250u, 1000u, 8000u}) {
-    const SphOptions o = sph_preset_options(N);
+    const SphOptions o = sph_preset_options(N, rate);
     CHECK(2.0 * static_cast<double>(N) * o.H * o.H == doctest::Approx(sph_preset_neighbours).epsilon(1e-12));
     CHECK(o.kernel == KernelKind::wendland);
     CHECK(o.width == WidthMode::adaptive);
     CHECK(o.pilot == PilotWidths::bingham);
-    CHECK(o.integrator == IntegratorKind::heun);
-    CHECK(o.auto_step);
+    CHECK(o.integrator == IntegratorKind::rkc);
+    CHECK_FALSE(o.auto_step);
+    CHECK(o.dt == sph_preset_step(N, rate));
     CHECK(o.init == "fibonacci");
     CHECK_NOTHROW(o.validate());
   }
-  CHECK(sph_preset_options(50).H == doctest::Approx(std::numbers::pi / 4));  // sqrt(100/100) = 1 > π/4
+  CHECK(sph_preset_options(50, rate).H == doctest::Approx(std::numbers::pi / 4));  // sqrt(100/100) = 1 > π/4
+}
+
+TEST_CASE("the preset's step is the largest divisor of 0.1 within λ·dt·√(N/1000) ≤ θ, so it falls as N^(−½)") {
+  for (const double rate : {7.0, 15.0, 23.45, 43.0}) {
+    for (const std::size_t N : {100u, 250u, 483u, 1000u, 2000u, 4000u, 8000u, 100000u}) {
+      CAPTURE(rate);
+      CAPTURE(N);
+      const double dt = sph_preset_step(N, rate), scale = rate * std::sqrt(static_cast<double>(N) / 1000.0);
+      const double k = 0.1 / dt;
+      CHECK(k == doctest::Approx(std::round(k)).epsilon(1e-12));  // the steps land on the samples
+      CHECK(scale * dt <= sph_step_scale * (1 + 1e-12));
+      if (std::round(k) > 1) CHECK(scale * 0.1 / (std::round(k) - 1) > sph_step_scale);  // the largest such
+    }
+    // Four times the particles take twice the steps, up to the rounding of each count k = ⌈x⌉
+    // (x ≤ k < x + 1): |k₄/k₁ − 2| < 2/k₁.
+    const double k1 = 0.1 / sph_preset_step(100000, rate), k4 = 0.1 / sph_preset_step(400000, rate);
+    CHECK(std::abs(k4 / k1 - 2.0) < 2.0 / k1);
+  }
+  CHECK(sph_preset_step(1000, 23.45) == doctest::Approx(0.05));  // the fit's elongation: 0.05 at N = 1000
+  for (const double bad : {0.0, -1.0, std::nan(""), HUGE_VAL})
+    CHECK_THROWS_WITH_AS(sph_preset_step(1000, bad), doctest::Contains("rate"), InvalidArgument);
+}
+
+TEST_CASE("the step's probe shrinks θ by √(share·d₀/e_t) where the step takes more than its share, by at most 8") {
+  const double d0 = 1e-2;
+  CHECK(sph_probed_step_scale(1.2, sph_step_share * d0, d0) == 1.2);  // at its share: kept
+  CHECK(sph_probed_step_scale(1.2, 0.0, d0) == 1.2);
+  // RKC2's error ∝ θ²: four times the share asks for half the step, and the error falls to it.
+  const double shrunk = sph_probed_step_scale(1.2, 4 * sph_step_share * d0, d0);
+  CHECK(shrunk == doctest::Approx(0.6).epsilon(1e-12));
+  CHECK(4 * sph_step_share * d0 * (shrunk / 1.2) * (shrunk / 1.2) == doctest::Approx(sph_step_share * d0));
+  CHECK(sph_probed_step_scale(1.2, 1.0, 1e-9) == doctest::Approx(1.2 / 8));  // d₀ near 0: at most 8
 }
 
 TEST_CASE("the pair preset's configuration keeps K = 2NH² = 200 neighbours and equal steps") {
@@ -139,7 +175,7 @@ TEST_CASE("below 4e-3 the preset runs a pair, and its N meets 3e-3 to 1e-3 on he
   const Resolution fallback = choose_resolution(Method::sph, {5.0, Flow(strong)}, 2.0, 3e-3,
                                                 [&](const std::string& line) { told.push_back(line); });
   CHECK_FALSE(fallback.sph_pair);
-  CHECK(fallback.sph.integrator == IntegratorKind::heun);
+  CHECK(fallback.sph.integrator == IntegratorKind::rkc);
   CHECK(fallback.predicted_rms_error <= 3e-3 / sph_safety * (1 + 1e-12));
   CHECK(std::any_of(told.begin(), told.end(), [](const std::string& l) { return l.find("sph pairs refused") == 0; }));
   CHECK(fallback.description.find("the pairs' pilot refused") != std::string::npos);
@@ -161,7 +197,7 @@ TEST_CASE("the preset's form changes at sph_pair_below: a pair below it, one run
   CHECK(below.sph.integrator == IntegratorKind::euler);
   CHECK(below.description.find("sph pair N = ") != std::string::npos);
   CHECK_FALSE(at.sph_pair);
-  CHECK(at.sph.integrator == IntegratorKind::heun);
+  CHECK(at.sph.integrator == IntegratorKind::rkc);
   CHECK(make_solver(below, model)->method() == "sph-pair");
   CHECK(make_solver(at, model)->method() == "sph");
 }
@@ -171,10 +207,14 @@ TEST_CASE("the pilots tell each run as it ends, in the order they ran") {
   std::vector<std::string> lines;
   const PilotProgress collect = [&](const std::string& line) { lines.push_back(line); };
   const Resolution single = choose_resolution(Method::sph, model, 0.5, 1e-2, collect);
-  REQUIRE(lines.size() >= 3);  // N₀, 2N₀, 4N₀ at least
-  CHECK(lines[0].find("sph N = 250: ") == 0);
-  CHECK(lines[1].find("sph N = 500: ") == 0);
-  CHECK(single.description.find("pilot to N = " + std::to_string(250u << (lines.size() - 1))) != std::string::npos);
+  // N₀ and 2N₀, the step's probe (N₀ at half the step), then 4N₀ at least; each with its step.
+  REQUIRE(lines.size() >= 4);
+  CHECK(lines[0].find("sph N = 250, dt = 0.1: ") == 0);  // λ = 6 + 2 + 4 = 12: θ/(λ·√0.25) = 0.2
+  CHECK(lines[1].find("sph N = 500, dt = 0.1: ") == 0);
+  CHECK(lines[2].find("sph N = 250, dt = 0.05 (the step's probe): ") == 0);
+  // The last line is the finest level (a probe is followed by at least one level).
+  const std::string last = lines.back().substr(std::string("sph N = ").size());
+  CHECK(single.description.find("pilot to N = " + last.substr(0, last.find(','))) != std::string::npos);
   lines.clear();
   choose_resolution(Method::sph, model, 0.5, 2e-3, collect);
   REQUIRE(lines.size() >= 3);

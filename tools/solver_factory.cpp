@@ -152,12 +152,15 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
     }
     // The width keeps the preset's neighbour count at the N that runs, the user's or the preset's.
     const auto N = static_cast<std::size_t>(o.integer("N", 0));
-    choose("H", text_of(r.sph_pair ? sph_pair_preset_options(N).H : sph_preset_options(N).H));
+    const double step_rate = sph_step_rate(model, t_end);
+    choose("H", text_of(r.sph_pair ? sph_pair_preset_options(N).H : sph_preset_options(N, step_rate).H));
     choose("kernel", to_string(r.sph.kernel));
     choose("width", to_string(r.sph.width));
     if (o.text("width", "") == "adaptive") choose("pilot", to_string(r.sph.pilot));
     choose("integrator", to_string(r.sph.integrator));
-    choose("dt", "auto");
+    // RKC2's step (the single run's) follows the N that runs, as H does; the others' follow the
+    // widths (--dt auto).
+    choose("dt", o.text("integrator", "") == "rkc" ? text_of(sph_preset_step(N, step_rate, r.sph_step_scale)) : "auto");
     choose("init", r.sph.init);
   } else {
     choose("L", std::to_string(r.spectral.L));

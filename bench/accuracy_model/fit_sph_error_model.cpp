@@ -69,13 +69,28 @@ std::vector<Eigen::Matrix3d> oracle(const Case& c) {
   return sample_second_moments(s, c.t_end);
 }
 
-std::vector<Eigen::Matrix3d> sph_run(const Case& c, std::size_t N, double& seconds) {
+std::vector<Eigen::Matrix3d> sph_run(const Case& c, std::size_t N, double scale, double& seconds, int divisor = 1) {
   const auto t0 = std::chrono::steady_clock::now();
-  SphSolver s(c.model, sph_preset_options(N));
+  SphOptions o = sph_preset_options(N, sph_step_rate(c.model, c.t_end), scale);
+  o.dt /= divisor;
+  SphSolver s(c.model, o);
   s.on_warning = {};
   auto uu = sample_second_moments(s, c.t_end);
   seconds = seconds_since(t0);
   return uu;
+}
+
+// θ as the preset's pilot sets it (sph_resolution.hpp): the step's error at N₀ by halving the
+// step, against the difference between N₀ and 2N₀.
+double probed_scale(const std::string& name, const Case& c, std::size_t N0) {
+  double s = 0;
+  const auto at = sph_run(c, N0, sph_step_scale, s), halved = sph_run(c, N0, sph_step_scale, s, 2),
+             next = sph_run(c, 2 * N0, sph_step_scale, s);
+  const double step_error = 2.0 * rms_uu_error(at, halved), d0 = rms_uu_error(at, next);
+  const double scale = sph_probed_step_scale(sph_step_scale, step_error, d0);
+  std::printf("%-10s step probe at N=%zu: e_t=%.3e d0=%.3e  theta %.3g -> %.3g\n", name.c_str(), N0, step_error, d0,
+              sph_step_scale, scale);
+  return scale;
 }
 
 void levels(const std::string& name, const Case& c, std::size_t N_max) {
@@ -83,10 +98,12 @@ void levels(const std::string& name, const Case& c, std::size_t N_max) {
   std::vector<std::vector<Eigen::Matrix3d>> runs;
   std::vector<std::size_t> Ns;
   std::vector<double> secs;
+  double scale = 0;  // θ, from the probe at the first N that runs
   for (std::size_t N = sph_pilot_start; N <= N_max; N *= 2) {
     double s = 0;
     try {
-      runs.push_back(sph_run(c, N, s));
+      if (runs.empty()) scale = probed_scale(name, c, N);
+      runs.push_back(sph_run(c, N, scale, s));
     } catch (const RuntimeFailure& e) {  // the preset's pilot starts past such an N
       std::printf("%-10s N=%-6zu failed: %s\n", name.c_str(), N, e.what());
       if (runs.empty()) continue;

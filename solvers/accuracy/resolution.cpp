@@ -49,15 +49,19 @@ Resolution choose_resolution(Method method, const DoiModel& model, double t_end,
       const SphChoice c = choose_sph_resolution(model, t_end, target_rms_error, progress, sph_form);
       r.sph = c.options;
       r.sph_pair = c.pair;
+      r.sph_step_scale = c.step_scale;
       r.predicted_rms_error = c.predicted_rms_error;
       const SphOptions& o = c.options;
+      // The single run's step is fixed (RKC2 at sph_preset_step), the pair's follows the widths.
+      const std::string step = o.auto_step ? format("dt auto x %g%s", o.step_safety, c.pair ? " in equal steps" : "")
+                                           : format("dt %.4g", o.dt);
       r.description = format(
-          "accuracy %g: sph %sN = %zu%s, H = %.3g, %s kernel, %s widths, %s pilot, %s, dt auto x %g%s, %s start "
+          "accuracy %g: sph %sN = %zu%s, H = %.3g, %s kernel, %s widths, %s pilot, %s, %s, %s start "
           "(predicted RMS <uu> error %.2g; %spilot to %sN = %zu, rate %.2f, %.2f s)",
-          target_rms_error, c.pair ? "pair " : "", o.N, c.pair ? (" and " + std::to_string(2 * o.N)).c_str() : "", o.H, to_string(o.kernel), to_string(o.width), to_string(o.pilot),
-          to_string(o.integrator), o.step_safety, c.pair ? " in equal steps" : "", o.init.c_str(), c.predicted_rms_error,
-          c.pairs_refused ? "the pairs' pilot refused, " : "", c.pair ? "the pair at " : "", c.pilot_largest_N, c.rate,
-          c.pilot_seconds);
+          target_rms_error, c.pair ? "pair " : "", o.N, c.pair ? (" and " + std::to_string(2 * o.N)).c_str() : "", o.H,
+          to_string(o.kernel), to_string(o.width), to_string(o.pilot), to_string(o.integrator), step.c_str(),
+          o.init.c_str(), c.predicted_rms_error, c.pairs_refused ? "the pairs' pilot refused, " : "",
+          c.pair ? "the pair at " : "", c.pilot_largest_N, c.rate, c.pilot_seconds);
       return r;
     }
   }

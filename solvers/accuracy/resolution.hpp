@@ -24,6 +24,7 @@ struct Resolution {
   SpectralOptions spectral;    // set when method == spectral
   SphOptions sph;              // set when method == sph: the run's, or with sph_pair the coarse run's
   bool sph_pair = false;       // SPH at N and 2N extrapolated (ExtrapolatedSphSolver)
+  double sph_step_scale = ::kinsph::sph_step_scale;  // θ of the single run's step (sph_preset_step), as its pilot set it
   double predicted_rms_error = 0;
   std::string description;     // one line: the choice, the target and the predicted error
 };

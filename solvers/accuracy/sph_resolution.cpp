@@ -6,35 +6,64 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kinsph/core/errors.hpp"
+#include "kinsph/solvers/accuracy/bd_error_model.hpp"
 #include "kinsph/solvers/accuracy/extrapolated_sph_solver.hpp"
 #include "kinsph/solvers/accuracy/uu_error.hpp"
 #include "kinsph/solvers/sph/sph_solver.hpp"
 
 namespace kinsph {
 
-SphOptions sph_preset_options(std::size_t N) {
+namespace {
+
+// What the two presets share: the Wendland kernel, adaptive widths from the Bingham pilot at K
+// neighbours, the Fibonacci start.
+SphOptions preset_widths(std::size_t N, double neighbours) {
   SphOptions o;
   o.N = N;
-  o.H = std::min(std::numbers::pi / 4, std::sqrt(sph_preset_neighbours / (2.0 * static_cast<double>(N))));
+  o.H = std::min(std::numbers::pi / 4, std::sqrt(neighbours / (2.0 * static_cast<double>(N))));
   o.width = WidthMode::adaptive;
   o.pilot = PilotWidths::bingham;
   o.kernel = KernelKind::wendland;
-  o.integrator = IntegratorKind::heun;
-  // `kinsph run --dt auto`: the default share of the stable step, before every step. Its
-  // O(dt²) error at dt ∝ h² falls with N as the smoothing error does, so the pilot measures it.
-  o.auto_step = true;
   o.init = "fibonacci";  // the deterministic isotropic start: no sampling noise in ⟨uu⟩(0)
   return o;
 }
 
+}  // namespace
+
+double sph_step_rate(const DoiModel& model, double t_end) { return bd_time_error_rate(model, t_end); }
+
+double sph_preset_step(std::size_t N, double rate, double scale) {
+  if (!(rate > 0.0) || !std::isfinite(rate)) throw_invalid("rate", rate, "a finite number > 0");
+  if (!(scale > 0.0) || !std::isfinite(scale)) throw_invalid("scale", scale, "a finite number > 0");
+  constexpr double interval = 0.1;  // the output spacing of the error's samples (uu_error.hpp)
+  const double largest = scale / (rate * std::sqrt(static_cast<double>(N) / 1000.0));
+  return interval / std::ceil(interval / largest * (1.0 - 1e-12));
+}
+
+double sph_probed_step_scale(double scale, double step_error, double first_difference) {
+  const double allowed = sph_step_share * first_difference;
+  return step_error > allowed ? scale * std::max(0.125, std::sqrt(allowed / step_error)) : scale;
+}
+
+SphOptions sph_preset_options(std::size_t N, double rate, double scale) {
+  SphOptions o = preset_widths(N, sph_preset_neighbours);
+  // RKC2: its stages, not its step, follow the widths' stable step (∝ h_min²), so the step is
+  // the accuracy's; at dt ∝ N^(−½) its O(dt²) error falls with N as the smoothing bias does.
+  o.integrator = IntegratorKind::rkc;
+  o.auto_step = false;
+  o.dt = sph_preset_step(N, rate, scale);
+  return o;
+}
+
 SphOptions sph_pair_preset_options(std::size_t N) {
-  SphOptions o = sph_preset_options(N);  // its kernel, adaptive widths, Bingham pilot and start
-  o.H = std::min(std::numbers::pi / 4, std::sqrt(sph_pair_neighbours / (2.0 * static_cast<double>(N))));
+  SphOptions o = preset_widths(N, sph_pair_neighbours);
   // Euler: its O(dt) error at dt ∝ h² is a term in 1/N, which the pair cancels with the bias.
   o.integrator = IntegratorKind::euler;
+  o.auto_step = true;  // `--dt auto`: the default share of the stable step, before every step
   o.step_multiple = 1;
   return o;
 }
@@ -61,10 +90,12 @@ struct PilotPlan {
   bool pair;
 };
 
-SphChoice choice_at(std::size_t N, bool pair) {
+SphChoice choice_at(std::size_t N, bool pair, double step_rate, double step_scale) {
   SphChoice c;
-  c.options = pair ? sph_pair_preset_options(N) : sph_preset_options(N);
+  c.options = pair ? sph_pair_preset_options(N) : sph_preset_options(N, step_rate, step_scale);
   c.pair = pair;
+  c.step_rate = step_rate;
+  c.step_scale = step_scale;
   return c;
 }
 
@@ -74,25 +105,33 @@ SphChoice choice_at(std::size_t N, bool pair) {
 // the chosen pair's where the output interval bounds the steps).
 SphChoice choose_by_pilot(const DoiModel& model, double t_end, double target_rms_error, const PilotPlan& plan,
                           const PilotProgress& progress) {
-  const auto run_level = [&](std::size_t N) {
-    return sample_second_moments(*make_sph_solver(model, choice_at(N, plan.pair)), t_end);
+  const double step_rate = sph_step_rate(model, t_end);
+  double step_scale = sph_step_scale;
+  // step_divisor 2: the probe of the single run's step error, the same run at half its step.
+  const auto run_level = [&](std::size_t N, int step_divisor) {
+    SphChoice c = choice_at(N, plan.pair, step_rate, step_scale);
+    c.options.dt /= step_divisor;
+    return sample_second_moments(*make_sph_solver(model, c), t_end);
   };
   const auto start = std::chrono::steady_clock::now();
   // What is left for the part that falls with N.
   const double planned = target_rms_error / sph_safety - plan.floor;
   const char* what = plan.pair ? "SPH pair preset" : "SPH preset";
-  const auto level = [&](std::size_t N) {
+  const auto level = [&](std::size_t N, int step_divisor = 1) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto tell = [&](const char* how) {
       if (!progress) return;
-      char line[120];
-      std::snprintf(line, sizeof line, "sph %sN = %zu%s%s: %.2f s", plan.pair ? "pair " : "", N,
-                    plan.pair ? (" and " + std::to_string(2 * N)).c_str() : "", how,
+      char line[160], step[40] = "";
+      if (!plan.pair)
+        std::snprintf(step, sizeof step, ", dt = %.3g%s", sph_preset_step(N, step_rate, step_scale) / step_divisor,
+                      step_divisor > 1 ? " (the step's probe)" : "");
+      std::snprintf(line, sizeof line, "sph %sN = %zu%s%s%s: %.2f s", plan.pair ? "pair " : "", N,
+                    plan.pair ? (" and " + std::to_string(2 * N)).c_str() : "", step, how,
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       progress(line);
     };
     try {
-      auto uu = run_level(N);
+      auto uu = run_level(N, step_divisor);
       tell("");
       return uu;
     } catch (const RuntimeFailure&) {
@@ -127,6 +166,32 @@ SphChoice choose_by_pilot(const DoiModel& model, double t_end, double target_rms
     }
   };
   refine();
+  if (!plan.pair) {
+    // The step's error at the first level, by halving the step (sph_step_share); a step that
+    // takes more than its share is shrunk once (sph_probed_step_scale), and the first two levels
+    // run again where their steps change.
+    const auto at_first = [&](int step_divisor) {
+      try {
+        return level(first, step_divisor);
+      } catch (const RuntimeFailure& e) {
+        throw_invalid("flow", model.flow.name(),
+                      std::string("a flow the ") + what + "'s configuration runs at N = " + std::to_string(first) +
+                          (step_divisor > 1 ? " and half its step (" : " (") + e.what() + ")");
+      }
+    };
+    const double step_error = 2.0 * rms_uu_error(runs[0], at_first(2));
+    const double scale = sph_probed_step_scale(step_scale, step_error, rms_uu_error(runs[0], runs[1]));
+    const auto steps_of = [&](double theta) {
+      return std::pair{sph_preset_step(first, step_rate, theta), sph_preset_step(2 * first, step_rate, theta)};
+    };
+    const bool changed = steps_of(scale) != steps_of(step_scale);
+    step_scale = scale;
+    if (changed) {
+      runs.assign(1, at_first(1));
+      finest = first;
+      refine();
+    }
+  }
   refine();
   for (;;) {
     std::vector<double> differences;  // between levels j and j + 1
@@ -139,7 +204,7 @@ SphChoice choose_by_pilot(const DoiModel& model, double t_end, double target_rms
     const double finest_error = sph_finest_error(differences.back(), rate);
     const double needed = static_cast<double>(finest) * std::pow(finest_error / planned, 1 / rate);
     const auto choice = [&](std::size_t N, double falling_part) {
-      SphChoice c = choice_at(N, plan.pair);
+      SphChoice c = choice_at(N, plan.pair, step_rate, step_scale);
       c.rate = rate;
       c.predicted_rms_error = falling_part + plan.floor;
       c.pilot_largest_N = finest;

@@ -1,8 +1,8 @@
 #pragma once
 // SPH's particle count for a target accuracy, from an a-posteriori pilot on the run's own flow
 // and t_end (docs/accuracy.md). One configuration (sph_preset_options): Wendland kernel,
-// adaptive widths from the Bingham pilot at a fixed neighbour count K = 2NH², Heun with the step
-// following the widths (`--dt auto`), Fibonacci start. Its error is modelled as c·N^(−p) plus a
+// adaptive widths from the Bingham pilot at a fixed neighbour count K = 2NH², RKC2 at a step
+// dt ∝ N^(−½) (sph_preset_step), Fibonacci start. Its error is modelled as c·N^(−p) plus a
 // part f that does not fall with N. The pilot runs N₀, 2N₀, 4N₀, …; the difference
 // d_k = RMS_t ‖⟨uu⟩_{N_k} − ⟨uu⟩_{N_{k+1}}‖_F of consecutive runs sees only the first part, and
 // estimates it at the finest run N_{k+1} as d_k·2^(−p)/(1 − 2^(−p)) (the tail of the geometric
@@ -45,11 +45,34 @@ inline constexpr std::size_t sph_max_particles = 2 * sph_max_pilot;
 /// d·2^(−p)/(1 − 2^(−p)).
 double sph_finest_error(double last_difference, double rate);
 
-/// The preset's configuration at N particles (H = min(π/4, sqrt(K/(2N)))).
-SphOptions sph_preset_options(std::size_t N);
+/// The preset's step: RKC2 at dt ∝ N^(−½), λ·dt·√(N/1000) ≤ θ (λ = sph_step_rate). RKC2's error
+/// is O(dt²), so it then falls as 1/N, as the smoothing bias does, and the pilot's differences
+/// see it as part of c·N^(−p). Its constant varies by more than 100× between flows at one λ·dt
+/// (the strong mixed κ against uniaxial elongation, docs/accuracy.md), so θ starts at
+/// sph_step_scale and the pilot measures the step's error at its first level by halving the step:
+/// where 2·RMS‖X(dt) − X(dt/2)‖ (a bound for any order ≥ 1) exceeds sph_step_share of the first
+/// difference d₀ (≈ half the first level's error at p = 1), θ shrinks by √(share·d₀/e_t) and the
+/// first two levels run again.
+inline constexpr double sph_step_scale = 1.2;
+inline constexpr double sph_step_share = 0.25;
+/// θ after the probe: `scale` where step_error ≤ sph_step_share·first_difference, otherwise
+/// scale·√(share·d₀/e_t) (RKC2's error ∝ θ²), shrunk by at most 8 (a d₀ near 0, two levels that
+/// agree by chance, would otherwise ask for any number of steps).
+double sph_probed_step_scale(double scale, double step_error, double first_difference);
+/// λ of the step: 6 + max_t ‖κ‖_F + 2U, the rate scale of the drift that BD's step error is
+/// measured in (bd_time_error_rate).
+double sph_step_rate(const DoiModel& model, double t_end);
+/// The largest step that divides the output interval 0.1 with λ·dt·√(N/1000) ≤ θ.
+/// InvalidArgument("rate", "scale") unless each is finite and > 0.
+double sph_preset_step(std::size_t N, double rate, double scale = sph_step_scale);
+
+/// The preset's configuration at N particles (H = min(π/4, sqrt(K/(2N)))) for a flow of step rate
+/// λ (sph_step_rate): RKC2 at sph_preset_step(N, λ, θ), its stages following the widths' stable
+/// step.
+SphOptions sph_preset_options(std::size_t N, double rate, double scale = sph_step_scale);
 
 /// The pair preset's configuration at N (the coarse run of a pair at N and 2N,
-/// ExtrapolatedSphSolver): the single preset's kernel, adaptive widths and Bingham pilot at
+/// ExtrapolatedSphSolver): the single preset's kernel, adaptive widths, Bingham pilot and start at
 /// K = 2NH² = sph_pair_neighbours, Euler with `--dt auto` in equal steps (step_multiple 1; the
 /// fine run takes 2), Fibonacci start. Fixed widths leave a part that does not fall with N of
 /// 1.4e-3 (elongation) to 3.2e-3 (planar elongation) in the pair (docs/accuracy.md).
@@ -76,6 +99,8 @@ struct SphChoice {
   bool pairs_refused = false;  // automatic: one run after the pairs' pilot refused
   double predicted_rms_error = 0;  // the falling part's bound or extrapolation + sph_floor (≤ E/s)
   double rate = 0;                 // p, clamped
+  double step_rate = 0;            // λ and θ of the single run's step (sph_preset_step)
+  double step_scale = sph_step_scale;
   std::size_t pilot_largest_N = 0; // the finest pilot run
   double pilot_seconds = 0;
 };

@@ -25,10 +25,12 @@ constexpr double kU = 8, kPe = 21, kTEnd = 8, kEvery = 0.05;
 constexpr int kOracleLStart = 24;         // as fig11's oracle, so the context computes it once
 constexpr std::size_t kCoarseN = 2000;    // the runs 2000, 4000, 8000
 
-// The --accuracy preset's configuration (sph_preset_neighbours = 100 neighbours), with RK4.
+// The --accuracy preset's widths (sph_preset_neighbours = 100 neighbours), with RK4 at the step
+// that follows them.
 SphOptions converged_options(std::size_t N) {
-  SphOptions s = sph_preset_options(N);
+  SphOptions s = sph_preset_options(N, sph_step_rate({kU, Flow::shear(kPe)}, kTEnd));
   s.integrator = IntegratorKind::rk4;
+  s.auto_step = true;
   return s;
 }
 
