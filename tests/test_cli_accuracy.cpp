@@ -98,7 +98,7 @@ TEST_CASE("compare --method sph --accuracy E runs the preset's choice and measur
   CHECK(j["uu_error_rms"].get<double>() <= 1e-2);
 }
 
-TEST_CASE("below 4e-3, compare --method sph --accuracy E runs the preset's pair and measures it within E") {
+TEST_CASE("below 3e-3, compare --method sph --accuracy E runs the preset's pair and measures it within E") {
   const kinsph::DoiModel model{4.0, kinsph::Flow::shear(1.0)};
   const auto expected = kinsph::choose_resolution(kinsph::Method::sph, model, 0.5, 2e-3);
   REQUIRE(expected.sph_pair);
@@ -146,8 +146,8 @@ TEST_CASE("what a pair cannot do is refused before anything runs, naming the opt
   const std::string strong = "run --method sph --flow custom --kappa=-4,6,0,-3,-2,8,0,-9,6 --U 5 --t-end 2 --quiet ";
   CHECK(run(strong + "--accuracy 1e-3").err.find("option --accuracy") != std::string::npos);
   CHECK(run(strong + "--accuracy 1e-3 --vtk " + kScratch + "/vtk").err.find("option --vtk") != std::string::npos);
-  // Where the preset falls back to one run (3e-3 on this flow), a given --pair asks for the pair
-  // alone: its refusal, not a run of the other form.
+  // At 3e-3, where the preset runs one, a given --pair asks for the pair alone: on this flow its
+  // refusal, not a run of the other form.
   CHECK(run(strong + "--accuracy 3e-3 --pair").err.find("the SPH pair preset reaches") != std::string::npos);
   // --pair alone starts from the Fibonacci set, the deterministic start.
   REQUIRE(run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.2 --N 200 --pair --quiet --summary " + kScratch +
@@ -157,19 +157,18 @@ TEST_CASE("what a pair cannot do is refused before anything runs, naming the opt
   CHECK(summary()["N_fine"].get<double>() == 400.0);
 }
 
-TEST_CASE("from 3e-3 to 4e-3 the one-run outputs take the preset's one-run form") {
-  // One run's model holds from 3e-3 (below, --vtk is refused: the case above); there --vtk asks
-  // for that form instead of a refusal, and the run says so beside the preset's choice.
+TEST_CASE("from 3e-3 up the preset runs one SPH run, whose particles --vtk writes") {
+  // Below 3e-3 --vtk is refused (the case above): the preset's pair has two runs' particles.
   std::filesystem::create_directories(kScratch);
   std::filesystem::remove_all(kScratch + "/vtk1");
   const auto one = run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.3 --accuracy 3e-3 --vtk " + kScratch +
                        "/vtk1 --summary " + kScratch + "/s.json");
   INFO(one.err);
   REQUIRE(one.status == 0);
-  CHECK(one.out.find("--vtk works on one SPH run's particles") != std::string::npos);
+  CHECK(one.out.find("accuracy 0.003: sph N = ") == 0);
   CHECK(one.err.empty());
   CHECK_FALSE(summary().contains("N_fine"));
-  CHECK(summary()["parameters"]["pair"] == "false");
+  CHECK(summary()["parameters"]["integrator"] == "rkc");
   CHECK(std::filesystem::exists(kScratch + "/vtk1/particles_0000.vtk"));
 }
 

@@ -138,7 +138,7 @@ TEST_CASE("the SPH preset's N meets 1e-2 and 5e-3 on held-out flows") {
   }
 }
 
-TEST_CASE("below 4e-3 the preset runs a pair, and its N meets 3e-3 to 1e-3 on held-out flows") {
+TEST_CASE("below 3e-3 the preset runs a pair, and its N meets 2.5e-3 to 1e-3 on held-out flows") {
   // The held-out flows of the single-run test above, t ≤ 2; the strong mixed κ is refused at 1e-3
   // (its pilot to the pair (2000, 4000) still has an error of 1e-2 and asks for N ≈ 10⁵), which
   // the refusal names. The pair runs as ExtrapolatedSphSolver (make_solver), as `kinsph run
@@ -148,7 +148,7 @@ TEST_CASE("below 4e-3 the preset runs a pair, and its N meets 3e-3 to 1e-3 on he
     DoiModel model;
     std::vector<double> targets;
   };
-  for (const HeldOut& f : {HeldOut{"shear U=2 Pe=2", {2.0, Flow::shear(2.0)}, {3e-3, 2e-3, 1e-3}},
+  for (const HeldOut& f : {HeldOut{"shear U=2 Pe=2", {2.0, Flow::shear(2.0)}, {2.5e-3, 2e-3, 1e-3}},
                            HeldOut{"planar U=5 Pe=2", {5.0, Flow::planar_elongation(2.0)}, {1e-3}}}) {
     const double t_end = 2;
     SpectralSolver oracle_solver(f.model, SpectralOptions{32, 1e-10, "isotropic", 0.0});
@@ -169,16 +169,14 @@ TEST_CASE("below 4e-3 the preset runs a pair, and its N meets 3e-3 to 1e-3 on he
   strong << -4, 6, 0, -3, -2, 8, 0, -9, 6;
   CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, {5.0, Flow(strong)}, 2.0, 1e-3),
                        doctest::Contains("reaches with N <= 4000"), InvalidArgument);
-  // From 3e-3 up the single run's model holds too: where the pairs' pilot stops short, one run is
-  // chosen (its measured error there, 1.3e-3 at N = 7532, is in docs/accuracy.md).
-  std::vector<std::string> told;
-  const Resolution fallback = choose_resolution(Method::sph, {5.0, Flow(strong)}, 2.0, 3e-3,
-                                                [&](const std::string& line) { told.push_back(line); });
-  CHECK_FALSE(fallback.sph_pair);
-  CHECK(fallback.sph.integrator == IntegratorKind::rkc);
-  CHECK(fallback.predicted_rms_error <= 3e-3 / sph_safety * (1 + 1e-12));
-  CHECK(std::any_of(told.begin(), told.end(), [](const std::string& l) { return l.find("sph pairs refused") == 0; }));
-  CHECK(fallback.description.find("the pairs' pilot refused") != std::string::npos);
+  // At 3e-3 the preset runs one: on this flow its step's probe shrinks θ (RKC2's error constant is
+  // ~300× elongation's), and the choice meets E (measured 1.8e-3 at N = 4793, docs/accuracy.md).
+  const Resolution one = choose_resolution(Method::sph, {5.0, Flow(strong)}, 2.0, 3e-3);
+  CHECK_FALSE(one.sph_pair);
+  CHECK(one.sph.integrator == IntegratorKind::rkc);
+  CHECK(one.sph_step_scale < sph_step_scale / 4);
+  CHECK(one.sph.dt == sph_preset_step(one.sph.N, sph_step_rate({5.0, Flow(strong)}, 2.0), one.sph_step_scale));
+  CHECK(one.predicted_rms_error <= 3e-3 / sph_safety * (1 + 1e-12));
 }
 
 TEST_CASE("a form asked for is run where its model holds, with no fallback") {

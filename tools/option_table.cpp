@@ -75,7 +75,7 @@ std::vector<OptionSpec> make_table() {
       {"source-cap", kSph, "", "0 (off) or a number in [1, 1e6]", "with --width fixed (not cusp): merge sources where a particle has 2x this many neighbours or more (peaked states)", real_in(0, 1e6, Ends::closed)},
       {"closure", kClosure, "", choices(join(closure_names(), "|")), "closure of <uuuu> in the second-moment equation", one_of(closure_names()), kMethodCommands & ~kClosureErrorCommand},
       {"accuracy", kSph | kSpectral | kBd, "", "a number in (0, 0.5] (bd: >= 1e-4; sph: >= 1e-3; isotropic start, fibonacci for sph and only fibonacci for its pair form)",
-       "target RMS |d<uu>|_F over the run: picks N and dt (bd), L and tol (spectral) or N, H, kernel, widths and step (sph: one run from 4e-3 up, an (N, 2N) pair below, one run from 3e-3 where the pairs cannot; --pair or --pair=false asks for a form); explicit options override it", real_in(0, 0.5, Ends::open_low), kRunCommand | kCompareCommand},
+       "target RMS |d<uu>|_F over the run: picks N and dt (bd), L and tol (spectral) or N, H, kernel, widths and step (sph: one run from 3e-3 up, an (N, 2N) pair below; --pair or --pair=false asks for a form); explicit options override it", real_in(0, 0.5, Ends::open_low), kRunCommand | kCompareCommand},
       {"pair", kSph, "", "a flag (--pair=false, or false in a config file, turns it off)", "run N and 2N (H / sqrt 2, twice the step multiple or half a fixed --dt) side by side and output their extrapolation in 1/N, 2 X(2N) - X(N); fibonacci start only (the default with it)", boolean(), kRunCommand | kCompareCommand, "", true},
 
       // The commands' own options.

@@ -52,7 +52,6 @@ int run_command(Options& o) {
   const auto restart = load_restart(o);  // the checkpoint's parameters become the options
   const std::string method = o.choice("method", "sph", {"sph", "spectral", "bd", "closure"});
   apply_defaults(o, method);
-  const std::string one_run_note = one_run_for_particle_outputs(o, method);
   refuse_for_pair(o, method);
   if ((o.given("checkpoint") || restart) && method != "sph")
     throw UsageError{"option --checkpoint/--restart: not available for --method " + method + " (allowed: --method sph)"};
@@ -68,7 +67,6 @@ int run_command(Options& o) {
   if (o.given("accuracy")) {
     double predicted = 0.0;
     const std::string choice = apply_accuracy_preset(o, method, model, t_end, predicted);
-    if (!quiet && !one_run_note.empty()) std::printf("%s\n", one_run_note.c_str());
     if (!quiet) std::printf("%s\n", choice.c_str());
     summary.extra["accuracy_predicted_rms_error"] = predicted;
   }

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <sstream>
 
 #include "kinsph/solvers/closure/closure_solver.hpp"
 #include "kinsph/core/errors.hpp"
@@ -83,22 +82,9 @@ bool runs_pair(const Options& o, const std::string& method) {
   return o.given("accuracy") && o.real("accuracy", 1.0) < sph_pair_below;
 }
 
-std::string one_run_for_particle_outputs(Options& o, const std::string& method) {
-  // Where the preset would pick a pair (runs_pair, no --pair given) and one run's model holds too.
-  if (o.given("pair") || !runs_pair(o, method) || !(o.real("accuracy", 0.0) >= sph_min_target)) return "";
-  const char* one_run = particle_output_given(o);
-  if (one_run == nullptr) return "";
-  o.set("pair", "false");
-  std::ostringstream note;
-  note << "accuracy " << o.text("accuracy", "") << ": --" << one_run
-       << " works on one SPH run's particles: the preset's one-run form (as --pair=false), whose model holds from "
-       << sph_min_target;
-  return note.str();
-}
-
 void refuse_for_pair(const Options& o, const std::string& method) {
   if (!runs_pair(o, method)) return;
-  const std::string why = o.given("pair") ? "--pair" : "--pair (the --accuracy preset's form below 4e-3)";
+  const std::string why = o.given("pair") ? "--pair" : "--pair (the --accuracy preset's form below 3e-3)";
   if (const char* one_run = particle_output_given(o))
     throw UsageError{std::string("option --") + one_run + ": works on one SPH run's particles, and " + why +
                      " runs two (allowed " +

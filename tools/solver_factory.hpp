@@ -15,14 +15,9 @@ std::vector<std::string> closure_names();
 /// not use: accepted silently, it would be recorded in the summary as if it had been.
 void refuse_inapplicable(const Options& options, const std::string& method);
 DoiModel make_model(const Options& options);
-/// Whether `method` runs an SPH pair (ExtrapolatedSphSolver): --pair, or --accuracy below 4e-3
+/// Whether `method` runs an SPH pair (ExtrapolatedSphSolver): --pair, or --accuracy below 3e-3
 /// without --pair (the preset's choice there).
 bool runs_pair(const Options& options, const std::string& method);
-/// --accuracy from 3e-3 to 4e-3 (where the preset would pick a pair) with --vtk, --checkpoint or
-/// --restart, which work on one run's particles, and no --pair given: asks for the one-run form
-/// (pair = false, whose model holds there). Returns the line that says so (empty where nothing
-/// changed), for the caller to print once the preset has chosen.
-std::string one_run_for_particle_outputs(Options& options, const std::string& method);
 /// UsageError, before anything runs, for what a pair cannot do: one run's particles (--vtk,
 /// --checkpoint, --restart), a sampled --init, a --step-multiple its fine run would take past 2^20.
 void refuse_for_pair(const Options& options, const std::string& method);

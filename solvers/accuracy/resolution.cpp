@@ -57,11 +57,10 @@ Resolution choose_resolution(Method method, const DoiModel& model, double t_end,
                                            : format("dt %.4g", o.dt);
       r.description = format(
           "accuracy %g: sph %sN = %zu%s, H = %.3g, %s kernel, %s widths, %s pilot, %s, %s, %s start "
-          "(predicted RMS <uu> error %.2g; %spilot to %sN = %zu, rate %.2f, %.2f s)",
+          "(predicted RMS <uu> error %.2g; pilot to %sN = %zu, rate %.2f, %.2f s)",
           target_rms_error, c.pair ? "pair " : "", o.N, c.pair ? (" and " + std::to_string(2 * o.N)).c_str() : "", o.H,
           to_string(o.kernel), to_string(o.width), to_string(o.pilot), to_string(o.integrator), step.c_str(),
-          o.init.c_str(), c.predicted_rms_error, c.pairs_refused ? "the pairs' pilot refused, " : "",
-          c.pair ? "the pair at " : "", c.pilot_largest_N, c.rate, c.pilot_seconds);
+          o.init.c_str(), c.predicted_rms_error, c.pair ? "the pair at " : "", c.pilot_largest_N, c.rate, c.pilot_seconds);
       return r;
     }
   }

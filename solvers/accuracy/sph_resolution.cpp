@@ -254,32 +254,9 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
                   "[3e-3, 0.5] for one SPH run (below 3e-3 its part that does not fall with N, up to 1e-3, takes most "
                   "of the target; a pair reaches 1e-3)");
   if (!(t_end > 0 && t_end <= 1000)) throw_invalid("t_end", t_end, "(0, 1000]");
-  static_assert(sph_pair_below >= sph_min_target, "the single run is used only where its model holds");
-  const auto single = [&] {
-    return choose_by_pilot(model, t_end, target_rms_error, {sph_floor, sph_max_pilot, false}, progress);
-  };
-  const auto pairs = [&] {
-    return choose_by_pilot(model, t_end, target_rms_error, {sph_pair_floor, sph_pair_max_pilot, true}, progress);
-  };
-  if (form == SphPresetForm::single || (form == SphPresetForm::automatic && target_rms_error >= sph_pair_below))
-    return single();
-  if (form == SphPresetForm::pair) return pairs();
-  const auto pairs_start = std::chrono::steady_clock::now();
-  try {
-    return pairs();
-  } catch (const InvalidArgument& e) {
-    // From sph_min_target up the single run's model holds too, and on strongly ordered flows its
-    // pilot, to N = 4000 with the run at up to 8000, reaches where the pairs' stops at (2000,
-    // 4000): the strong mixed κ at 3e-3 is refused as a pair and met as one run (docs/accuracy.md).
-    if (target_rms_error < sph_min_target || (e.parameter() != "target_rms_error" && e.parameter() != "flow")) throw;
-    if (progress) progress("sph pairs refused (" + e.parameter() + "): one run instead");
-    const double pairs_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - pairs_start).count();
-    SphChoice c = single();
-    c.pilot_seconds += pairs_seconds;  // the pairs' pilot is part of the wait
-    c.pairs_refused = true;
-    return c;
-  }
+  const bool pair = form == SphPresetForm::pair || (form == SphPresetForm::automatic && target_rms_error < sph_pair_below);
+  const PilotPlan plan = pair ? PilotPlan{sph_pair_floor, sph_pair_max_pilot, true} : PilotPlan{sph_floor, sph_max_pilot, false};
+  return choose_by_pilot(model, t_end, target_rms_error, plan, progress);
 }
 
 }  // namespace kinsph

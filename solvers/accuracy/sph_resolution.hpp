@@ -13,8 +13,7 @@
 // d_j + d_{j+1} + … + e(finest) on run j's error (no rate assumed), beyond it at p, at most one
 // doubling past the finest pilot run. Below sph_pair_below the same pilot and plan run on pairs
 // (N, 2N) extrapolated in 1/N (ExtrapolatedSphSolver, sph_pair_preset_options), with the pair's
-// own floor, down to sph_pair_min_target; from sph_min_target up, where the pairs' pilot refuses,
-// one run after all.
+// own floor, down to sph_pair_min_target.
 #include <cstddef>
 #include <memory>
 
@@ -35,7 +34,7 @@ inline constexpr double sph_floor = 1e-3;
 inline constexpr double sph_safety = 1.25;
 /// At 3e-3 the falling part is planned for 1.4e-3 (E/s less the floor), which takes N = 1000–7500
 /// on the measured flows; below it the N asked for passes what the fit measured (N = 8000). The
-/// single run's model holds from here; the preset takes it from sph_pair_below on.
+/// single run's model holds from here, and the preset takes it from here (sph_pair_below).
 inline constexpr double sph_min_target = 3e-3;
 /// The pilot's largest run; the chosen N is at most twice it (the largest N the fit measured).
 inline constexpr std::size_t sph_max_pilot = 4000;
@@ -83,11 +82,11 @@ inline constexpr double sph_pair_neighbours = 200;
 inline constexpr double sph_pair_floor = 1e-4;
 /// Below sph_pair_below the preset runs pairs, down to this target.
 inline constexpr double sph_pair_min_target = 1e-3;
-/// Where the pair takes over from the single run, between the two targets measured: `compare
-/// --accuracy` end to end on five flows of the grid (docs/accuracy.md, "the presets end to end"),
-/// the single run is cheaper at 5e-3 (8.8 s against 11.8 s in all) and the pair at 3e-3 (18.1 s
-/// against 26.1 s; 4.3× in shear).
-inline constexpr double sph_pair_below = 4e-3;
+/// Where the pair takes over from the single run: wherever the single run's model holds. `compare
+/// --accuracy` end to end on five flows of the grid (docs/accuracy.md, "the presets end to end"):
+/// at 3e-3 the single run (RKC2) is cheaper in four (9.7 s against 15–22 s in all; the pair is
+/// 2.1× sooner in shear).
+inline constexpr double sph_pair_below = sph_min_target;
 /// The pair pilot's finest level (its runs go to twice it); the chosen pair is at most twice it.
 inline constexpr std::size_t sph_pair_max_pilot = 2000;
 
@@ -96,7 +95,6 @@ enum class SphPresetForm { automatic, single, pair };
 struct SphChoice {
   SphOptions options;  // the run's, or with `pair` the coarse run's (ExtrapolatedSphSolver)
   bool pair = false;   // below sph_pair_below: the pair at N and 2N, extrapolated in 1/N
-  bool pairs_refused = false;  // automatic: one run after the pairs' pilot refused
   double predicted_rms_error = 0;  // the falling part's bound or extrapolation + sph_floor (≤ E/s)
   double rate = 0;                 // p, clamped
   double step_rate = 0;            // λ and θ of the single run's step (sph_preset_step)
@@ -105,10 +103,9 @@ struct SphChoice {
   double pilot_seconds = 0;
 };
 
-/// The form of the choice: `automatic`, one run from sph_pair_below up and a pair below it (from
-/// sph_min_target up, where the pairs' pilot refuses the flow or the target, one run after all);
-/// or the form asked for, where its model holds (one run: E ≥ sph_min_target; a pair: E ≥
-/// sph_pair_min_target), with no fallback. InvalidArgument
+/// The form of the choice: `automatic`, one run from sph_pair_below up and a pair below it; or the
+/// form asked for, where its model holds (one run: E ≥ sph_min_target; a pair: E ≥
+/// sph_pair_min_target). InvalidArgument
 /// ("target_rms_error") unless E is finite in [sph_pair_min_target, 0.5] and the N it needs is
 /// ≤ sph_max_particles (a pair: ≤ 2·sph_pair_max_pilot); ("t_end") unless t_end is finite in (0, 1000]; ("flow") if the
 /// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot/4 (pairs:
