@@ -58,20 +58,33 @@ TEST_CASE("the preset's step is the largest divisor of 0.1 within λ·dt·√(N/
     const double k1 = 0.1 / sph_preset_step(100000, rate), k4 = 0.1 / sph_preset_step(400000, rate);
     CHECK(std::abs(k4 / k1 - 2.0) < 2.0 / k1);
   }
-  CHECK(sph_preset_step(1000, 23.45) == doctest::Approx(0.05));  // the fit's elongation: 0.05 at N = 1000
+  // The fit's uniaxial elongation, κ = Pe·diag(−1, −1, 2): λ = 6 + 2√6 + 15 = 25.9; at N = 1000
+  // 1.2/λ = 0.046, so three steps an output interval.
+  const double elongation = sph_step_rate({7.5, Flow::elongation(2.0)}, 6.0);
+  CHECK(elongation == doctest::Approx(21.0 + 2.0 * std::sqrt(6.0)));
+  CHECK(sph_preset_step(1000, elongation) == doctest::Approx(0.1 / 3));
   for (const double bad : {0.0, -1.0, std::nan(""), HUGE_VAL})
     CHECK_THROWS_WITH_AS(sph_preset_step(1000, bad), doctest::Contains("rate"), InvalidArgument);
 }
 
-TEST_CASE("the step's probe shrinks θ by √(share·d₀/e_t) where the step takes more than its share, by at most 8") {
-  const double d0 = 1e-2;
-  CHECK(sph_probed_step_scale(1.2, sph_step_share * d0, d0) == 1.2);  // at its share: kept
-  CHECK(sph_probed_step_scale(1.2, 0.0, d0) == 1.2);
-  // RKC2's error ∝ θ²: four times the share asks for half the step, and the error falls to it.
-  const double shrunk = sph_probed_step_scale(1.2, 4 * sph_step_share * d0, d0);
+TEST_CASE("the step's probe sets θ from the θ it ran at, as RKC2's error ∝ θ², never past the nominal, shrinking at most 8×") {
+  const double d0 = 1e-2, share = sph_step_share * d0;
+  CHECK(sph_probed_step_scale(1.2, 1.2, share, d0) == 1.2);  // at its share: kept
+  CHECK(sph_probed_step_scale(1.2, 1.2, 0.0, d0) == 1.2);
+  // Four times the share asks for half the θ, and the error falls to it.
+  const double shrunk = sph_probed_step_scale(1.2, 1.2, 4 * share, d0);
   CHECK(shrunk == doctest::Approx(0.6).epsilon(1e-12));
-  CHECK(4 * sph_step_share * d0 * (shrunk / 1.2) * (shrunk / 1.2) == doctest::Approx(sph_step_share * d0));
-  CHECK(sph_probed_step_scale(1.2, 1.0, 1e-9) == doctest::Approx(1.2 / 8));  // d₀ near 0: at most 8
+  CHECK(4 * share * (shrunk / 1.2) * (shrunk / 1.2) == doctest::Approx(share));
+  CHECK(sph_probed_step_scale(1.2, 1.2, 1.0, 1e-9) == doctest::Approx(1.2 / 8));  // d₀ near 0: at most 8
+  // Where the step is capped at the output interval the probe ran below the nominal θ: λ = 12 at
+  // N₀ = 250 runs dt = 0.1, θ_eff = 0.6. Twice its share there asks for 0.6/√2, which takes the
+  // step below the cap; a quarter of its share allows 2 × 0.6, held to the nominal 1.2.
+  const double effective = sph_effective_step_scale(250, 12.0, sph_preset_step(250, 12.0));
+  CHECK(effective == doctest::Approx(0.6));
+  const double capped = sph_probed_step_scale(1.2, effective, 2 * share, d0);
+  CHECK(capped == doctest::Approx(0.6 / std::sqrt(2.0)));
+  CHECK(sph_preset_step(250, 12.0, capped) < 0.1);
+  CHECK(sph_probed_step_scale(1.2, effective, share / 4, d0) == 1.2);
 }
 
 TEST_CASE("the pair preset's configuration keeps K = 2NH² = 200 neighbours and equal steps") {
@@ -169,12 +182,12 @@ TEST_CASE("below 3e-3 the preset runs a pair, and its N meets 2.5e-3 to 1e-3 on 
   strong << -4, 6, 0, -3, -2, 8, 0, -9, 6;
   CHECK_THROWS_WITH_AS(choose_resolution(Method::sph, {5.0, Flow(strong)}, 2.0, 1e-3),
                        doctest::Contains("reaches with N <= 4000"), InvalidArgument);
-  // At 3e-3 the preset runs one: on this flow its step's probe shrinks θ (RKC2's error constant is
-  // ~300× elongation's), and the choice meets E (measured 1.8e-3 at N = 4793, docs/accuracy.md).
+  // At 3e-3 the preset runs one, whose step's probe on this flow shrinks θ (the step's error at
+  // N₀ is ~11× its share: RKC2's error constant is ~300× elongation's, docs/accuracy.md).
   const Resolution one = choose_resolution(Method::sph, {5.0, Flow(strong)}, 2.0, 3e-3);
   CHECK_FALSE(one.sph_pair);
   CHECK(one.sph.integrator == IntegratorKind::rkc);
-  CHECK(one.sph_step_scale < sph_step_scale / 4);
+  CHECK(one.sph_step_scale < sph_step_scale);
   CHECK(one.sph.dt == sph_preset_step(one.sph.N, sph_step_rate({5.0, Flow(strong)}, 2.0), one.sph_step_scale));
   CHECK(one.predicted_rms_error <= 3e-3 / sph_safety * (1 + 1e-12));
 }

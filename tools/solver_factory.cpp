@@ -108,6 +108,17 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
   if (init != "isotropic" && !(method == "sph" && init == "fibonacci"))
     throw UsageError{"option --accuracy: the error models are measured from an isotropic start (allowed with: --init "
                      "isotropic, or fibonacci for sph)"};
+  // The one run steps by RKC2 at a step the preset chooses: a stable-step option without an
+  // integrator to go with it is refused before the pilot, not after it (nor ignored).
+  if (method == "sph" && !runs_pair(o, method) && !o.given("integrator")) {
+    const char* stable_step = o.given("step-multiple") ? "step-multiple"
+                              : o.given("dt") && o.text("dt", "") == "auto" ? "dt"
+                                                                            : nullptr;
+    if (stable_step != nullptr)
+      throw UsageError{std::string("option --") + stable_step +
+                       ": does not apply to the --accuracy preset's one SPH run, which steps by RKC2 at a fixed step it "
+                       "chooses (allowed with: --integrator euler, heun or rk4, whose step follows the stable-step rule)"};
+  }
   // A given --pair (true or false) asks for that form; without it the preset picks (sph_pair_below).
   const SphPresetForm form = method != "sph" || !o.given("pair") ? SphPresetForm::automatic
                              : o.flag("pair")                   ? SphPresetForm::pair
@@ -152,6 +163,7 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
     choose("L", std::to_string(r.spectral.L));
     choose("tol", text_of(r.spectral.tol));
   }
+  refuse_inapplicable(o, method);  // what the user gave beside what the preset filled in
   predicted = r.predicted_rms_error;
   return r.description;
 }

@@ -9,8 +9,9 @@
 //       500, … ≤ N_max, each pair's true error, the difference D_k to the next pair and the
 //       estimate of a pair's error from the difference before it with the rate clamped to at most
 //       1, 1.5 and 2, and the true error less the estimate at 1;
-//   fit_sph_error_model check E CASE...       the preset's choice at target E, its run's true
-//       error and the wall seconds of the pilot and of the run.
+//   fit_sph_error_model check E CASE...       the preset's choice at target E (its form, N, the
+//       step's θ and dt, 0 for --dt auto), its run's true error and the wall seconds of the
+//       pilot and of the run.
 // CASEs: the time-to-accuracy grid's flows (elongation, shear, planar, mixed: the fit) and the
 // held-out ones (shear2, shear6, planar5, mixed17; mixed6, biaxial, elongation2) and strongly
 // ordered fast shear (shear8 to t = 2, shear8-t6 to t = 6: U = 8, Pe = 21), and the grid's
@@ -87,7 +88,9 @@ double probed_scale(const std::string& name, const Case& c, std::size_t N0) {
   const auto at = sph_run(c, N0, sph_step_scale, s), halved = sph_run(c, N0, sph_step_scale, s, 2),
              next = sph_run(c, 2 * N0, sph_step_scale, s);
   const double step_error = 2.0 * rms_uu_error(at, halved), d0 = rms_uu_error(at, next);
-  const double scale = sph_probed_step_scale(sph_step_scale, step_error, d0);
+  const double rate = sph_step_rate(c.model, c.t_end);
+  const double scale = sph_probed_step_scale(
+      sph_step_scale, sph_effective_step_scale(N0, rate, sph_preset_step(N0, rate, sph_step_scale)), step_error, d0);
   std::printf("%-10s step probe at N=%zu: e_t=%.3e d0=%.3e  theta %.3g -> %.3g\n", name.c_str(), N0, step_error, d0,
               sph_step_scale, scale);
   return scale;
@@ -181,8 +184,9 @@ void check(const std::string& name, const Case& c, double E) {
     const auto solver = make_sph_solver(c.model, choice);
     const std::vector<Eigen::Matrix3d> uu = sample_second_moments(*solver, c.t_end);
     const double s = seconds_since(t0);
-    std::printf("%-10s E=%-7g %s N=%-6zu rate=%.2f pilot-to=%-6zu predicted=%.3e measured=%.3e pilot=%.2fs run=%.2fs %s\n",
-                name.c_str(), E, choice.pair ? "pair" : "single", choice.options.N, choice.rate, choice.pilot_largest_N, choice.predicted_rms_error,
+    std::printf("%-10s E=%-7g %s N=%-6zu theta=%.3g dt=%.3g rate=%.2f pilot-to=%-6zu predicted=%.3e measured=%.3e pilot=%.2fs run=%.2fs %s\n",
+                name.c_str(), E, choice.pair ? "pair" : "single", choice.options.N, choice.step_scale,
+                choice.options.auto_step ? 0.0 : choice.options.dt, choice.rate, choice.pilot_largest_N, choice.predicted_rms_error,
                 rms_uu_error(uu, exact), choice.pilot_seconds, s, rms_uu_error(uu, exact) <= E ? "ok" : "FAILS");
   } catch (const InvalidArgument& e) {
     std::printf("%-10s E=%-7g refused: %s\n", name.c_str(), E, e.what());

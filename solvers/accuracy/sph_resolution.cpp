@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "kinsph/core/errors.hpp"
@@ -39,14 +38,20 @@ double sph_step_rate(const DoiModel& model, double t_end) { return bd_time_error
 double sph_preset_step(std::size_t N, double rate, double scale) {
   if (!(rate > 0.0) || !std::isfinite(rate)) throw_invalid("rate", rate, "a finite number > 0");
   if (!(scale > 0.0) || !std::isfinite(scale)) throw_invalid("scale", scale, "a finite number > 0");
-  constexpr double interval = 0.1;  // the output spacing of the error's samples (uu_error.hpp)
+  constexpr double interval = accuracy_sample_every;  // the steps land on the error's samples
   const double largest = scale / (rate * std::sqrt(static_cast<double>(N) / 1000.0));
   return interval / std::ceil(interval / largest * (1.0 - 1e-12));
 }
 
-double sph_probed_step_scale(double scale, double step_error, double first_difference) {
+double sph_effective_step_scale(std::size_t N, double rate, double dt) {
+  return rate * dt * std::sqrt(static_cast<double>(N) / 1000.0);
+}
+
+double sph_probed_step_scale(double scale, double effective_scale, double step_error, double first_difference) {
+  // RKC2's error ∝ θ², from the θ the probe ran at; never past the nominal scale.
   const double allowed = sph_step_share * first_difference;
-  return step_error > allowed ? scale * std::max(0.125, std::sqrt(allowed / step_error)) : scale;
+  const double factor = step_error > 0.0 ? std::max(0.125, std::sqrt(allowed / step_error)) : HUGE_VAL;
+  return std::min(scale, effective_scale * factor);
 }
 
 SphOptions sph_preset_options(std::size_t N, double rate, double scale) {
@@ -167,9 +172,8 @@ SphChoice choose_by_pilot(const DoiModel& model, double t_end, double target_rms
   };
   refine();
   if (!plan.pair) {
-    // The step's error at the first level, by halving the step (sph_step_share); a step that
-    // takes more than its share is shrunk once (sph_probed_step_scale), and the first two levels
-    // run again where their steps change.
+    // The step's error at the first level, by halving the step (sph_step_share), sets θ once
+    // (sph_probed_step_scale).
     const auto at_first = [&](int step_divisor) {
       try {
         return level(first, step_divisor);
@@ -180,14 +184,17 @@ SphChoice choose_by_pilot(const DoiModel& model, double t_end, double target_rms
       }
     };
     const double step_error = 2.0 * rms_uu_error(runs[0], at_first(2));
-    const double scale = sph_probed_step_scale(step_scale, step_error, rms_uu_error(runs[0], runs[1]));
-    const auto steps_of = [&](double theta) {
-      return std::pair{sph_preset_step(first, step_rate, theta), sph_preset_step(2 * first, step_rate, theta)};
-    };
-    const bool changed = steps_of(scale) != steps_of(step_scale);
+    const double scale = sph_probed_step_scale(
+        step_scale, sph_effective_step_scale(first, step_rate, sph_preset_step(first, step_rate, step_scale)), step_error,
+        rms_uu_error(runs[0], runs[1]));
+    // A level runs again where its step changes.
+    const bool first_changed = sph_preset_step(first, step_rate, scale) != sph_preset_step(first, step_rate, step_scale);
+    const bool second_changed =
+        sph_preset_step(2 * first, step_rate, scale) != sph_preset_step(2 * first, step_rate, step_scale);
     step_scale = scale;
-    if (changed) {
-      runs.assign(1, at_first(1));
+    if (first_changed) runs[0] = at_first(1);
+    if (second_changed) {
+      runs.pop_back();
       finest = first;
       refine();
     }
@@ -254,6 +261,7 @@ SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double targ
                   "[3e-3, 0.5] for one SPH run (below 3e-3 its part that does not fall with N, up to 1e-3, takes most "
                   "of the target; a pair reaches 1e-3)");
   if (!(t_end > 0 && t_end <= 1000)) throw_invalid("t_end", t_end, "(0, 1000]");
+  static_assert(sph_pair_below >= sph_min_target, "the automatic form runs one run only where its model holds");
   const bool pair = form == SphPresetForm::pair || (form == SphPresetForm::automatic && target_rms_error < sph_pair_below);
   const PilotPlan plan = pair ? PilotPlan{sph_pair_floor, sph_pair_max_pilot, true} : PilotPlan{sph_floor, sph_max_pilot, false};
   return choose_by_pilot(model, t_end, target_rms_error, plan, progress);

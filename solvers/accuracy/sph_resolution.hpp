@@ -54,10 +54,13 @@ double sph_finest_error(double last_difference, double rate);
 /// first two levels run again.
 inline constexpr double sph_step_scale = 1.2;
 inline constexpr double sph_step_share = 0.25;
-/// θ after the probe: `scale` where step_error ≤ sph_step_share·first_difference, otherwise
-/// scale·√(share·d₀/e_t) (RKC2's error ∝ θ²), shrunk by at most 8 (a d₀ near 0, two levels that
-/// agree by chance, would otherwise ask for any number of steps).
-double sph_probed_step_scale(double scale, double step_error, double first_difference);
+/// θ after the probe: the probe ran at the effective θ_eff = λ·dt(N₀)·√(N₀/1000) ≤ θ (the step
+/// is a divisor of 0.1, at most 0.1), and RKC2's error ∝ θ², so min(θ, θ_eff·√(share·d₀/e_t)),
+/// the factor at least 1/8 (a d₀ near 0, two levels that agree by chance, would otherwise ask
+/// for any number of steps).
+double sph_probed_step_scale(double scale, double effective_scale, double step_error, double first_difference);
+/// λ·dt·√(N/1000): the θ a step dt at N runs at.
+double sph_effective_step_scale(std::size_t N, double rate, double dt);
 /// λ of the step: 6 + max_t ‖κ‖_F + 2U, the rate scale of the drift that BD's step error is
 /// measured in (bd_time_error_rate).
 double sph_step_rate(const DoiModel& model, double t_end);
