@@ -85,7 +85,8 @@ TEST_CASE("--accuracy with --method sph fills N, H, kernel, widths, pilot, integ
   CHECK(j["parameters"]["N"].get<double>() == 600.0);
   CHECK(j["parameters"]["H"].get<double>() == doctest::Approx(std::sqrt(100.0 / 1200.0)).epsilon(1e-12));
   CHECK(j["parameters"]["dt"].get<double>() ==
-        doctest::Approx(kinsph::sph_preset_step(600, kinsph::sph_step_rate(model, 0.5))).epsilon(1e-12));
+        doctest::Approx(kinsph::sph_preset_step(600, kinsph::sph_step_rate(model, 0.5), expected.sph_step_scale))
+            .epsilon(1e-12));
   CHECK(j["parameters"]["kernel"] == "cusp");
 }
 
@@ -96,6 +97,26 @@ TEST_CASE("compare --method sph --accuracy E runs the preset's choice and measur
   CHECK(j["accuracy_predicted_rms_error"].get<double>() <= 1e-2);
   // compare's RMS over the outputs every 0.1 from t = 0 is the preset's error measure.
   CHECK(j["uu_error_rms"].get<double>() <= 1e-2);
+}
+
+TEST_CASE("the preset's one SPH run refuses a stable-step option without an integrator, before its pilot") {
+  // Its RKC2 step is fixed: --step-multiple would be ignored, --dt auto refused by rkc after the
+  // pilot. At t = 10 the pilot takes seconds; these answer at once, in one line naming the option.
+  const std::string base = "run --method sph --flow shear --U 4 --Pe 1 --t-end 10 --quiet --accuracy 1e-2 ";
+  for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
+           {"--step-multiple 2", "--step-multiple"}, {"--dt auto", "--dt"}}) {
+    const auto r = run(base + args);
+    INFO(args << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("option " + option + ": does not apply to the --accuracy preset's one SPH run") != std::string::npos);
+    CHECK(kinsph_test::count_lines(r.err) == 1);
+  }
+  // With an integrator whose step follows the stable-step rule they apply.
+  REQUIRE(run("run --method sph --flow shear --U 4 --Pe 1 --t-end 0.5 --quiet --accuracy 1e-2 --integrator heun "
+              "--step-multiple 2 --summary " + kScratch + "/s.json")
+              .status == 0);
+  CHECK(summary()["parameters"]["dt"] == "auto");
+  CHECK(summary()["parameters"]["step-multiple"].get<double>() == 2.0);
 }
 
 TEST_CASE("below 3e-3, compare --method sph --accuracy E runs the preset's pair and measures it within E") {
