@@ -27,12 +27,12 @@ inline constexpr double sph_preset_neighbours = 100;   // K = 2NH²
 inline constexpr std::size_t sph_pilot_start = 250;    // N₀
 inline constexpr double sph_min_rate = 0.5;
 /// The part of the error that does not fall with N, largest on the fit flows: planar elongation
-/// U = 6 (9e-4 at N = 8000, the true error less the pilot's estimate; shear U = 4: 4.7e-4).
+/// U = 6 (8.7e-4 at N = 8000, the true error less the pilot's estimate; shear U = 4: 4.6e-4).
 inline constexpr double sph_floor = 1e-3;
 /// On the fit flows (estimate + floor)/true error ≥ 1.11 at every pilot level (docs/accuracy.md);
 /// 1.25 also covers a fall of the rate by 0.32 over the one extrapolated doubling (2^0.32 = 1.25).
 inline constexpr double sph_safety = 1.25;
-/// At 3e-3 the falling part is planned for 1.4e-3 (E/s less the floor), which takes N = 1000–7500
+/// At 3e-3 the falling part is planned for 1.4e-3 (E/s less the floor), which takes N = 1150–4400
 /// on the measured flows; below it the N asked for passes what the fit measured (N = 8000). The
 /// single run's model holds from here, and the preset takes it from here (sph_pair_below).
 inline constexpr double sph_min_target = 3e-3;
@@ -44,14 +44,15 @@ inline constexpr std::size_t sph_max_particles = 2 * sph_max_pilot;
 /// d·2^(−p)/(1 − 2^(−p)).
 double sph_finest_error(double last_difference, double rate);
 
-/// The preset's step: RKC2 at dt ∝ N^(−½), λ·dt·√(N/1000) ≤ θ (λ = sph_step_rate). RKC2's error
+/// The preset's step: RKC2 at dt ∝ N^(−½), λ·dt·√(N/1000) ≤ θ (λ = sph_step_rate), rounded down
+/// to a divisor of 0.1 and at most 0.1 (so constant up to N = 1000·(θ/(0.1·λ))²). RKC2's error
 /// is O(dt²), so it then falls as 1/N, as the smoothing bias does, and the pilot's differences
 /// see it as part of c·N^(−p). Its constant varies by more than 100× between flows at one λ·dt
 /// (the strong mixed κ against uniaxial elongation, docs/accuracy.md), so θ starts at
-/// sph_step_scale and the pilot measures the step's error at its first level by halving the step:
-/// where 2·RMS‖X(dt) − X(dt/2)‖ (a bound for any order ≥ 1) exceeds sph_step_share of the first
-/// difference d₀ (≈ half the first level's error at p = 1), θ shrinks by √(share·d₀/e_t) and the
-/// first two levels run again.
+/// sph_step_scale and the pilot measures the step's error e_t = 2·RMS‖X(dt) − X(dt/2)‖ (a bound
+/// for any order ≥ 1) at its first level, then sets θ so that it is sph_step_share of the first
+/// difference d₀ (≈ half the first level's error at p = 1), at most sph_step_scale
+/// (sph_probed_step_scale); the first two levels run again where their steps change.
 inline constexpr double sph_step_scale = 1.2;
 inline constexpr double sph_step_share = 0.25;
 /// θ after the probe: the probe ran at the effective θ_eff = λ·dt(N₀)·√(N₀/1000) ≤ θ (the step
@@ -87,7 +88,7 @@ inline constexpr double sph_pair_floor = 1e-4;
 inline constexpr double sph_pair_min_target = 1e-3;
 /// Where the pair takes over from the single run: wherever the single run's model holds. `compare
 /// --accuracy` end to end on five flows of the grid (docs/accuracy.md, "the presets end to end"):
-/// at 3e-3 the single run (RKC2) is cheaper in four (9.7 s against 15–22 s in all; the pair is
+/// at 3e-3 the single run (RKC2) is cheaper in four (10.0 s against 15.5 s in all; the pair is
 /// 2.1× sooner in shear).
 inline constexpr double sph_pair_below = sph_min_target;
 /// The pair pilot's finest level (its runs go to twice it); the chosen pair is at most twice it.
@@ -112,8 +113,9 @@ struct SphChoice {
 /// ("target_rms_error") unless E is finite in [sph_pair_min_target, 0.5] and the N it needs is
 /// ≤ sph_max_particles (a pair: ≤ 2·sph_pair_max_pilot); ("t_end") unless t_end is finite in (0, 1000]; ("flow") if the
 /// configuration's runs fail (RuntimeFailure) at every N ≤ sph_max_pilot/4 (pairs:
-/// sph_pair_max_pilot/4), or at a larger N than one that ran.
-/// `progress` hears of each pilot level as it ends.
+/// sph_pair_max_pilot/4), or at a larger N than one that ran (the single run's step probe, N₀ at
+/// half its step, and a level rerun at a shrunk step included).
+/// `progress` hears of each pilot level (and the step's probe) as it ends.
 SphChoice choose_sph_resolution(const DoiModel& model, double t_end, double target_rms_error,
                                 const PilotProgress& progress = {}, SphPresetForm form = SphPresetForm::automatic);
 
