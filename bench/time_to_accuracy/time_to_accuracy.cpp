@@ -441,49 +441,81 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   std::fflush(stdout);
 }
 
-constexpr const char* usage = R"(usage: time_to_accuracy [OPTIONS]   (lists are comma-separated; defaults in brackets)
-  --case C                  elongation|shear|planar|mixed|biaxial|tumbling|all [all], or custom:
-                            --U [4], --kappa k11,k12,...,k33 (9 numbers, row-major, traceless) [shear 1], --t-end [10]
-  --out DIR                 CSVs runs_<case>.csv and pareto_<case>.csv [.]
-  --threads T               OpenMP threads of every run [2]
-  --levels L,...            error levels of the printed table [1e-2,3e-3,1e-3]
-  -h, --help                this text
-SPH (every combination of the lists, or --sph-configs):
-  --sph-N N,...             particles [300,1000,3000]
-  --sph-neighbours K,...    2NH^2, which sets H [30,60]
-  --sph-integrators I,...   euler|heun|rk4|adaptive|rkc [euler,heun]
-  --sph-dt-fraction F,...   the step as a share of the stable step, fixed-step integrators but rkc [0.5,0.2]
-  --sph-tol T,...           local error tolerances of adaptive [1e-3,1e-4]
-  --sph-rkc-dt D,...        rkc's fixed steps [0.05,0.1]
-  --sph-step initial|auto   that share of the start's stable step, or of the current one before every step [initial]
-  --sph-init I,...          fibonacci|isotropic [fibonacci]
-  --sph-pilot P,...         previous|fixed|lagged|bingham [previous]
-  --sph-width W,...         adaptive|fixed [adaptive]
-  --sph-kernel K,...        cusp|spline|wendland|wendland-c4 [cusp]
-  --sph-richardson R        > 1: each run also at R N, the pair extrapolated in 1/N; with R = 2, where
-                            --sph-N holds 2N too, the triple (N, 2N, 4N) as well [0: off]
-  --sph-step-multiples M    with --sph-step auto, a whole R and a fixed-step integrator but rkc: the runs
-                            of a pair or triple in equal steps whose counts are in the ratio of N (on),
-                            at the default step rule (off), or both [both]
-  --sph-configs C,...       kernel:width:pilot[:n1/n2/...[:i1/i2/...]] instead of the product (the
-                            neighbour counts and integrators of that configuration); a width fixed+capK
-                            merges sources above K neighbours (SphOptions::source_cap)
-BD and spectral:
-  --bd-N N,... [1000,10000,100000]   --bd-dt D,... [0.01,0.003]   --spectral-L L,... (even) [none]
-)";
+// The custom case's and the command's own defaults.
+constexpr double kCustomU = 4.0, kCustomTEnd = 10.0;
+constexpr int kThreads = 2;
+
+// The defaults in brackets are read from a default Grid and the constants above, so the text
+// cannot drift from them.
+std::string joined(const std::vector<double>& v) {
+  std::string out;
+  char number[32];
+  for (double x : v) {
+    std::snprintf(number, sizeof number, "%g", x);
+    out += (out.empty() ? "" : ",") + std::string(number);
+  }
+  return out.empty() ? "none" : out;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& x : v) out += (out.empty() ? "" : ",") + x;
+  return out.empty() ? "none" : out;
+}
+
+std::string usage() {
+  const Grid g;
+  char richardson[16], custom[80];
+  std::snprintf(richardson, sizeof richardson, "%g", g.sph_richardson);
+  std::snprintf(custom, sizeof custom, "--U [%g], ", kCustomU);
+  const std::string t_end = std::to_string(static_cast<int>(kCustomTEnd)), threads = std::to_string(kThreads);
+  return std::string("usage: time_to_accuracy [OPTIONS]   (lists are comma-separated; defaults in brackets)\n") +
+         "  --case C                  elongation|shear|planar|mixed|biaxial|tumbling|all [all], or custom:\n"
+         "                            " + custom + "--kappa k11,k12,...,k33 (9 numbers, row-major, traceless) [shear 1], --t-end [" +
+         t_end + "]\n"
+         "  --out DIR                 CSVs runs_<case>.csv and pareto_<case>.csv [.]\n"
+         "  --threads T               OpenMP threads of every run [" + threads + "]\n"
+         "  --levels L,...            error levels of the printed table [" + joined(g.levels) + "]\n"
+         "  -h, --help                this text\n"
+         "SPH (every combination of the lists, or --sph-configs):\n"
+         "  --sph-N N,...             particles [" + joined(g.sph_N) + "]\n"
+         "  --sph-neighbours K,...    2NH^2, which sets H [" + joined(g.sph_neighbours) + "]\n"
+         "  --sph-integrators I,...   euler|heun|rk4|adaptive|rkc [" + joined(g.sph_integrators) + "]\n"
+         "  --sph-dt-fraction F,...   the step as a share of the stable step, fixed-step integrators but rkc [" +
+         joined(g.sph_dt_fraction) + "]\n"
+         "  --sph-tol T,...           local error tolerances of adaptive [" + joined(g.sph_tol) + "]\n"
+         "  --sph-rkc-dt D,...        rkc's fixed steps [" + joined(g.sph_rkc_dt) + "]\n"
+         "  --sph-step initial|auto   that share of the start's stable step, or of the current one before every step [" +
+         g.sph_step + "]\n"
+         "  --sph-init I,...          fibonacci|isotropic [" + joined(g.sph_init) + "]\n"
+         "  --sph-pilot P,...         previous|fixed|lagged|bingham [" + joined(g.sph_pilot) + "]\n"
+         "  --sph-width W,...         adaptive|fixed [" + joined(g.sph_width) + "]\n"
+         "  --sph-kernel K,...        cusp|spline|wendland|wendland-c4 [" + joined(g.sph_kernel) + "]\n"
+         "  --sph-richardson R        > 1: each run also at R N, the pair extrapolated in 1/N; with R = 2, where\n"
+         "                            --sph-N holds 2N too, the triple (N, 2N, 4N) as well [" + richardson + ": off]\n"
+         "  --sph-step-multiples M    with --sph-step auto, a whole R and a fixed-step integrator but rkc: the runs\n"
+         "                            of a pair or triple in equal steps whose counts are in the ratio of N (on),\n"
+         "                            at the default step rule (off), or both [" + g.sph_step_multiples + "]\n"
+         "  --sph-configs C,...       kernel:width:pilot[:n1/n2/...[:i1/i2/...]] instead of the product (the\n"
+         "                            neighbour counts and integrators of that configuration); a width fixed+capK\n"
+         "                            merges sources above K neighbours (SphOptions::source_cap)\n"
+         "BD and spectral:\n"
+         "  --bd-N N,... [" + joined(g.bd_N) + "]   --bd-dt D,... [" + joined(g.bd_dt) +
+         "]   --spectral-L L,... (even) [" + joined(g.spectral_L) + "]\n";
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
     Grid g;
-    Case custom{"custom", DoiModel{4.0, Flow::shear(1.0)}, 10.0};
+    Case custom{"custom", DoiModel{kCustomU, Flow::shear(1.0)}, kCustomTEnd};
     std::string which = "all", out_dir = ".";
-    int threads = 2;
+    int threads = kThreads;
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--help" || a == "-h") {
-        std::fputs(usage, stdout);
+        std::fputs(usage().c_str(), stdout);
         return 0;
       }
       if (i + 1 >= argc) throw std::invalid_argument("option " + a + " needs a value (--help lists them)");

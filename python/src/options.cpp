@@ -35,8 +35,8 @@ void bind_sph_options(py::module_& m) {
                     const std::string& search, const std::string& integrator, const py::object& dt, double step_safety,
                     long long step_multiple, double tol, long long seed, const std::string& init, const std::string& mean_field,
                     const std::string& pilot, double source_cap) {
-          // `accuracy` (a target error that chooses N, H and dt) is added here, as one more
-          // keyword, when the library offers it.
+          // No `accuracy` keyword: the preset that chooses N, H and the step for a target error
+          // is kinsph::choose_resolution (the CLI's --accuracy), which Python does not bind.
           SphOptions o;
           o.N = to_count(N, "N");
           o.H = H;
