@@ -85,6 +85,15 @@ TEST_CASE("the step's probe sets θ from the θ it ran at, as RKC2's error ∝ �
   CHECK(capped == doctest::Approx(0.6 / std::sqrt(2.0)));
   CHECK(sph_preset_step(250, 12.0, capped) < 0.1);
   CHECK(sph_probed_step_scale(1.2, effective, share / 4, d0) == 1.2);
+  // From the probe's three trajectories: e_t = 2·RMS‖X(dt) − X(dt/2)‖, d₀ = RMS‖X(N₀) − X(2N₀)‖
+  // (constant offsets in ⟨uu⟩_xx: the RMS of a constant is itself).
+  const std::vector<Eigen::Matrix3d> at(11, Eigen::Matrix3d::Identity() / 3.0);
+  std::vector<Eigen::Matrix3d> halved = at, next = at;
+  for (auto& m : halved) m(0, 0) += 2 * share;  // e_t = 4 × the share
+  for (auto& m : next) m(0, 0) += d0;
+  CHECK(sph_step_scale_from_probe(250, 12.0, 1.2, at, halved, next) ==
+        doctest::Approx(sph_probed_step_scale(1.2, effective, 4 * share, d0)).epsilon(1e-12));
+  CHECK(sph_step_scale_from_probe(250, 12.0, 1.2, at, halved, next) == doctest::Approx(0.3));
 }
 
 TEST_CASE("the pair preset's configuration keeps K = 2NH² = 200 neighbours and equal steps") {

@@ -87,12 +87,10 @@ double probed_scale(const std::string& name, const Case& c, std::size_t N0) {
   double s = 0;
   const auto at = sph_run(c, N0, sph_step_scale, s), halved = sph_run(c, N0, sph_step_scale, s, 2),
              next = sph_run(c, 2 * N0, sph_step_scale, s);
-  const double step_error = 2.0 * rms_uu_error(at, halved), d0 = rms_uu_error(at, next);
-  const double rate = sph_step_rate(c.model, c.t_end);
-  const double scale = sph_probed_step_scale(
-      sph_step_scale, sph_effective_step_scale(N0, rate, sph_preset_step(N0, rate, sph_step_scale)), step_error, d0);
-  std::printf("%-10s step probe at N=%zu: e_t=%.3e d0=%.3e  theta %.3g -> %.3g\n", name.c_str(), N0, step_error, d0,
-              sph_step_scale, scale);
+  const double scale =
+      sph_step_scale_from_probe(N0, sph_step_rate(c.model, c.t_end), sph_step_scale, at, halved, next);
+  std::printf("%-10s step probe at N=%zu: e_t=%.3e d0=%.3e  theta %.3g -> %.3g\n", name.c_str(), N0,
+              2.0 * rms_uu_error(at, halved), rms_uu_error(at, next), sph_step_scale, scale);
   return scale;
 }
 

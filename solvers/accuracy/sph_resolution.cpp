@@ -54,6 +54,13 @@ double sph_probed_step_scale(double scale, double effective_scale, double step_e
   return std::min(scale, effective_scale * factor);
 }
 
+double sph_step_scale_from_probe(std::size_t N0, double rate, double scale, const std::vector<Eigen::Matrix3d>& at,
+                                 const std::vector<Eigen::Matrix3d>& halved, const std::vector<Eigen::Matrix3d>& next) {
+  // 2·RMS‖X(dt) − X(dt/2)‖ bounds X(dt)'s step error for any order ≥ 1.
+  return sph_probed_step_scale(scale, sph_effective_step_scale(N0, rate, sph_preset_step(N0, rate, scale)),
+                               2.0 * rms_uu_error(at, halved), rms_uu_error(at, next));
+}
+
 SphOptions sph_preset_options(std::size_t N, double rate, double scale) {
   SphOptions o = preset_widths(N, sph_preset_neighbours);
   // RKC2: its stages, not its step, follow the widths' stable step (∝ h_min²), so the step is
@@ -99,7 +106,6 @@ SphChoice choice_at(std::size_t N, bool pair, double step_rate, double step_scal
   SphChoice c;
   c.options = pair ? sph_pair_preset_options(N) : sph_preset_options(N, step_rate, step_scale);
   c.pair = pair;
-  c.step_rate = step_rate;
   c.step_scale = step_scale;
   return c;
 }
@@ -183,10 +189,7 @@ SphChoice choose_by_pilot(const DoiModel& model, double t_end, double target_rms
                           (step_divisor > 1 ? " and half its step (" : " (") + e.what() + ")");
       }
     };
-    const double step_error = 2.0 * rms_uu_error(runs[0], at_first(2));
-    const double scale = sph_probed_step_scale(
-        step_scale, sph_effective_step_scale(first, step_rate, sph_preset_step(first, step_rate, step_scale)), step_error,
-        rms_uu_error(runs[0], runs[1]));
+    const double scale = sph_step_scale_from_probe(first, step_rate, step_scale, runs[0], at_first(2), runs[1]);
     // A level runs again where its step changes.
     const bool first_changed = sph_preset_step(first, step_rate, scale) != sph_preset_step(first, step_rate, step_scale);
     const bool second_changed =

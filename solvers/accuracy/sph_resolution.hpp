@@ -16,6 +16,9 @@
 // own floor, down to sph_pair_min_target.
 #include <cstddef>
 #include <memory>
+#include <vector>
+
+#include <Eigen/Dense>
 
 #include "kinsph/solvers/accuracy/pilot_progress.hpp"
 #include "kinsph/solvers/solver.hpp"
@@ -62,6 +65,10 @@ inline constexpr double sph_step_share = 0.25;
 double sph_probed_step_scale(double scale, double effective_scale, double step_error, double first_difference);
 /// λ·dt·√(N/1000): the θ a step dt at N runs at.
 double sph_effective_step_scale(std::size_t N, double rate, double dt);
+/// The probe as the pilot takes it: the first level N₀ at θ (`at`), the same at half its step
+/// (`halved`) and the level 2N₀ (`next`), sampled as uu_error.hpp samples; θ after it.
+double sph_step_scale_from_probe(std::size_t N0, double rate, double scale, const std::vector<Eigen::Matrix3d>& at,
+                                 const std::vector<Eigen::Matrix3d>& halved, const std::vector<Eigen::Matrix3d>& next);
 /// λ of the step: 6 + max_t ‖κ‖_F + 2U, the rate scale of the drift that BD's step error is
 /// measured in (bd_time_error_rate).
 double sph_step_rate(const DoiModel& model, double t_end);
@@ -101,8 +108,7 @@ struct SphChoice {
   bool pair = false;   // below sph_pair_below: the pair at N and 2N, extrapolated in 1/N
   double predicted_rms_error = 0;  // the falling part's bound or extrapolation + sph_floor (≤ E/s)
   double rate = 0;                 // p, clamped
-  double step_rate = 0;            // λ and θ of the single run's step (sph_preset_step)
-  double step_scale = sph_step_scale;
+  double step_scale = sph_step_scale;  // θ of the single run's step (sph_preset_step)
   std::size_t pilot_largest_N = 0; // the finest pilot run
   double pilot_seconds = 0;
 };
