@@ -91,7 +91,7 @@ if [[ "${SKIP_TTA:-0}" != 1 ]]; then
     ${TTA_GRID:---case all --sph-N 500,1000,2000 --sph-neighbours 100 --sph-integrators euler,heun \
       --sph-dt-fraction 0.8 --sph-step auto --sph-init fibonacci --sph-richardson 2 \
       --sph-configs wendland:fixed:lagged:100/200/300,wendland-c4:fixed:lagged:200/450,wendland:fixed+cap100:lagged:200/300,wendland:fixed+cap300:lagged:200/300,wendland-c4:fixed+cap100:lagged:200/300,wendland-c4:fixed+cap300:lagged:200/450,wendland:adaptive:bingham:100/150/200,wendland:adaptive:bingham:100/150/200:rkc \
-      --sph-rkc-dt 0.025,0.05,0.1 --bd-N 100000,1000000 --bd-dt 0.005 --spectral-L 8,12,16 --levels 1e-2,3e-3,1e-3,3e-4} \
+      --sph-rkc-dt 0.025,0.05,0.1 --bd-N 10000,30000,100000,300000,1000000 --bd-dt 0.005 --spectral-L 8,12,16 --levels 1e-2,3e-3,1e-3,3e-4} \
     | tee "$tta/table.md"
   cases=("elongation:elongation U = 7.5, Pe = 2, t <= 6" "shear:shear U = 4, Pe = 1, t <= 10"
          "planar:planar elongation U = 6, kappa = diag(0, -3, 3), t <= 6"

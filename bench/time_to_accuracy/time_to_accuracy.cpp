@@ -134,6 +134,25 @@ std::vector<Run> pareto_front(const std::vector<Run>& runs, const std::string& m
   return front;
 }
 
+// The wall time at which a front (pareto_front's order: time up, error down) reaches `level`,
+// log-linear between the two points around it: the grids' discrete N leave each method's cheapest
+// run that reaches a level with a margin (BD's N = 10⁵ at 2.5e-3 for a level of 3e-3), which the
+// cheapest-run table counts as cost. `at_most` is set where the front's first point is already
+// below the level (nothing cheaper measured to interpolate from); NaN where it is never reached.
+double front_time_at(const std::vector<Run>& front, double level, bool& at_most) {
+  at_most = false;
+  if (front.empty() || front.back().error > level) return NAN;
+  if (front.front().error <= level) {
+    at_most = true;
+    return front.front().wall;
+  }
+  std::size_t k = 1;
+  while (front[k].error > level) ++k;
+  const Run &a = front[k - 1], &b = front[k];
+  const double f = std::log(level / a.error) / std::log(b.error / a.error);
+  return a.wall * std::pow(b.wall / a.wall, f);
+}
+
 void write_runs(const std::string& path, const std::vector<Run>& runs) {
   std::ofstream out(path);
   out.precision(8);
@@ -391,9 +410,13 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   for (const auto& r : pareto_front(sph_all, "sph-all")) fronts.push_back(r);
   write_runs(out_dir + "/pareto_" + c.name + ".csv", fronts);
 
-  std::printf("| %s | level | SPH wall s (cpu s) | SPH run | BD wall s (cpu s) | BD run | BD/SPH (wall) |\n",
+  std::vector<Run> front_of[2];  // SPH over all its forms, BD
+  for (const auto& r : fronts)
+    if (r.method == "sph-all" || r.method == "bd") front_of[r.method == "bd" ? 1 : 0].push_back(r);
+  std::printf("| %s | level | SPH wall s (cpu s) | SPH run | BD wall s (cpu s) | BD run | BD/SPH (wall) | on the fronts: "
+              "SPH s, BD s, BD/SPH |\n",
               c.name.c_str());
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const double level : g.levels) {
     const Run* best[2] = {nullptr, nullptr};
     // SPH's column: the cheapest of a plain run, an extrapolated pair (sph-rx) and a triple.
@@ -421,7 +444,22 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
     }
     char ratio[32] = "-";
     if (best[0] && best[1]) std::snprintf(ratio, sizeof ratio, "%.3g", best[1]->wall / best[0]->wall);
-    std::printf("| | %.0e | %s | %s | %s | %s | %s |\n", level, cell[0][0], cell[0][1], cell[1][0], cell[1][1], ratio);
+    // The same level read off both fronts between their measured points; "<=" where a front's
+    // cheapest run is already below the level (its time there is at most that).
+    bool at_most[2];
+    const double t[2] = {front_time_at(front_of[0], level, at_most[0]), front_time_at(front_of[1], level, at_most[1])};
+    char on_front[2][32], on_ratio[32] = "-", on_fronts[100];
+    for (int m = 0; m < 2; ++m)
+      if (std::isnan(t[m]))
+        std::snprintf(on_front[m], sizeof on_front[m], "-");
+      else
+        std::snprintf(on_front[m], sizeof on_front[m], "%s%.3g", at_most[m] ? "<=" : "", t[m]);
+    if (!std::isnan(t[0]) && !std::isnan(t[1]))
+      std::snprintf(on_ratio, sizeof on_ratio, "%s%.3g",
+                    at_most[0] && at_most[1] ? "~" : at_most[0] ? ">=" : at_most[1] ? "<=" : "", t[1] / t[0]);
+    std::snprintf(on_fronts, sizeof on_fronts, "%s, %s, %s", on_front[0], on_front[1], on_ratio);
+    std::printf("| | %.0e | %s | %s | %s | %s | %s | %s |\n", level, cell[0][0], cell[0][1], cell[1][0], cell[1][1],
+                ratio, on_fronts);
   }
   // The slope of log error against log wall seconds along each front (least squares): BD's
   // statistical error gives −½; a deterministic scheme of order p in h at cost ∝ h^(−q) gives −p/q.
