@@ -106,5 +106,7 @@ if [[ "${SKIP_TTA:-0}" != 1 ]]; then
     (cd "$figures" && gnuplot -e "runs='pareto_runs_$c.csv'; front='pareto_$c.csv'; out='pareto_$c.png'; name='${entry#*:}'" \
        "$root/bench/time_to_accuracy/pareto.gp")
   done
+  # docs/benchmarks.md's level and slope tables, from the fronts just written.
+  python3 "$root/bench/time_to_accuracy/level_table.py" "$tta" | tee "$tta/levels.md"
 fi
 echo "results in $results; figures in $figures"
