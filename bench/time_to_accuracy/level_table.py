@@ -6,8 +6,10 @@ numbers, not a transcription.
   bench/time_to_accuracy/level_table.py DIR [LEVEL ...]   (default levels 1e-2 3e-3 1e-3 3e-4)
 
 Per case and level: SPH's cheapest run of any form that reaches the level (as time_to_accuracy's
-own table) and BD's, their ratio, and the same level read off both fronts between their measured
-points (log-linear; "≤" where a front's cheapest run is already below the level).
+own table) and BD's, their ratio, and BD's front read at the level by a power law between its two
+runs around it (its N is continuous, its cost ∝ N and its error ≈ C/√N there) against SPH's
+cheapest run ("≤" where BD's cheapest run is already below the level). SPH's front joins
+different configurations, so it is not interpolated.
 """
 import csv
 import math
@@ -60,7 +62,8 @@ def cheapest(runs, level):
 
 
 def front_time(front, level):
-    """(time, at_most) on a front sorted by time with falling error; (nan, False) if never reached."""
+    """(time, at_most) on a front sorted by time with falling error, by a power law between the two
+    points around the level; (nan, False) if never reached."""
     if not front or front[-1]["uu_error_rms"] > level:
         return math.nan, False
     if front[0]["uu_error_rms"] <= level:
@@ -105,7 +108,7 @@ def main():
         sys.exit(__doc__)
     directory = sys.argv[1]
     levels = [float(v) for v in sys.argv[2:]] or [1e-2, 3e-3, 1e-3, 3e-4]
-    print("| case | error ≤ | SPH | SPH run | BD | BD run | BD ÷ SPH | on the fronts: SPH, BD, BD ÷ SPH |")
+    print("| case | error ≤ | SPH | SPH run | BD | BD run | BD ÷ SPH | BD's front at the level, ÷ SPH |")
     print("|---|---|---:|---|---:|---|---:|---|")
     slopes = []
     for case in CASES:
@@ -124,13 +127,12 @@ def main():
             cells += [f"{g3(b['wall_s'])} ({g3(b['cpu_s'])})", f"N = {rods(b['N'])} ({sci(b['uu_error_rms'])})"] if b \
                 else ["not reached", ""]
             cells.append(g3(b["wall_s"] / s["wall_s"]) if s and b else "")
-            (ts, ms), (tb, mb) = front_time(fronts.get("sph-all", []), level), front_time(bd, level)
-            on = ["-" if math.isnan(t) else ("≤ " if m else "") + g3(t) for t, m in ((ts, ms), (tb, mb))]
-            if math.isnan(ts) or math.isnan(tb):
-                on.append("-")
+            tb, mb = front_time(bd, level)
+            if math.isnan(tb):
+                cells.append("")
             else:
-                on.append(("~" if ms and mb else "≥ " if ms else "≤ " if mb else "") + g3(tb / ts))
-            cells.append(", ".join(on))
+                bound = "≤ " if mb else ""
+                cells.append(bound + g3(tb) + (f", {bound}{g3(tb / s['wall_s'])}" if s else ""))
             print("| " + " | ".join(cells) + " |")
         slopes.append((case, [slope(fronts.get(m, [])) for m in ("sph", "sph-rx", "sph-rx3", "sph-rxlog", "sph-all", "bd")]))
     print()

@@ -134,11 +134,14 @@ std::vector<Run> pareto_front(const std::vector<Run>& runs, const std::string& m
   return front;
 }
 
-// The wall time at which a front (pareto_front's order: time up, error down) reaches `level`,
-// log-linear between the two points around it: the grids' discrete N leave each method's cheapest
-// run that reaches a level with a margin (BD's N = 10⁵ at 2.5e-3 for a level of 3e-3), which the
-// cheapest-run table counts as cost. `at_most` is set where the front's first point is already
-// below the level (nothing cheaper measured to interpolate from); NaN where it is never reached.
+// The wall time at which BD's front (pareto_front's order: time up, error down) reaches `level`,
+// by a power law between the two runs around it. BD's N is continuous, its cost ∝ N and its error
+// ≈ C/√N between them, so this is the time of a run one could make; the grid's discrete N leave
+// its cheapest run that reaches a level with a margin (10⁵ rods at 2.5e-3 for 3e-3 in elongation)
+// that the cheapest-run columns count as cost. (SPH's front joins different configurations —
+// kernels, step rules, forms — so between its points there is no run to interpolate: SPH's side
+// stays its cheapest measured run.) `at_most` where BD's first point is already below the level;
+// NaN where the level is never reached.
 double front_time_at(const std::vector<Run>& front, double level, bool& at_most) {
   at_most = false;
   if (front.empty() || front.back().error > level) return NAN;
@@ -410,11 +413,11 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
   for (const auto& r : pareto_front(sph_all, "sph-all")) fronts.push_back(r);
   write_runs(out_dir + "/pareto_" + c.name + ".csv", fronts);
 
-  std::vector<Run> front_of[2];  // SPH over all its forms, BD
+  std::vector<Run> bd_front;
   for (const auto& r : fronts)
-    if (r.method == "sph-all" || r.method == "bd") front_of[r.method == "bd" ? 1 : 0].push_back(r);
-  std::printf("| %s | level | SPH wall s (cpu s) | SPH run | BD wall s (cpu s) | BD run | BD/SPH (wall) | on the fronts: "
-              "SPH s, BD s, BD/SPH |\n",
+    if (r.method == "bd") bd_front.push_back(r);
+  std::printf("| %s | level | SPH wall s (cpu s) | SPH run | BD wall s (cpu s) | BD run | BD/SPH (wall) | BD's front at "
+              "the level: s, BD/SPH |\n",
               c.name.c_str());
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const double level : g.levels) {
@@ -444,22 +447,17 @@ void run_case(const Case& c, const Grid& g, const std::string& out_dir) {
     }
     char ratio[32] = "-";
     if (best[0] && best[1]) std::snprintf(ratio, sizeof ratio, "%.3g", best[1]->wall / best[0]->wall);
-    // The same level read off both fronts between their measured points; "<=" where a front's
-    // cheapest run is already below the level (its time there is at most that).
-    bool at_most[2];
-    const double t[2] = {front_time_at(front_of[0], level, at_most[0]), front_time_at(front_of[1], level, at_most[1])};
-    char on_front[2][32], on_ratio[32] = "-", on_fronts[100];
-    for (int m = 0; m < 2; ++m)
-      if (std::isnan(t[m]))
-        std::snprintf(on_front[m], sizeof on_front[m], "-");
-      else
-        std::snprintf(on_front[m], sizeof on_front[m], "%s%.3g", at_most[m] ? "<=" : "", t[m]);
-    if (!std::isnan(t[0]) && !std::isnan(t[1]))
-      std::snprintf(on_ratio, sizeof on_ratio, "%s%.3g",
-                    at_most[0] && at_most[1] ? "~" : at_most[0] ? ">=" : at_most[1] ? "<=" : "", t[1] / t[0]);
-    std::snprintf(on_fronts, sizeof on_fronts, "%s, %s, %s", on_front[0], on_front[1], on_ratio);
+    // BD's front read at the level (interpolated in N) against SPH's cheapest run.
+    bool at_most = false;
+    const double t_bd = front_time_at(bd_front, level, at_most);
+    char on_front[64] = "-";
+    if (!std::isnan(t_bd) && best[0])
+      std::snprintf(on_front, sizeof on_front, "%s%.3g, %s%.3g", at_most ? "<=" : "", t_bd, at_most ? "<=" : "",
+                    t_bd / best[0]->wall);
+    else if (!std::isnan(t_bd))
+      std::snprintf(on_front, sizeof on_front, "%s%.3g, -", at_most ? "<=" : "", t_bd);
     std::printf("| | %.0e | %s | %s | %s | %s | %s | %s |\n", level, cell[0][0], cell[0][1], cell[1][0], cell[1][1],
-                ratio, on_fronts);
+                ratio, on_front);
   }
   // The slope of log error against log wall seconds along each front (least squares): BD's
   // statistical error gives −½; a deterministic scheme of order p in h at cost ∝ h^(−q) gives −p/q.
