@@ -2,7 +2,8 @@
 # NO_EXTRAS: no LTO (the hot loops are in the static libraries, built without it; LTO only made the
 # link serial and slow) and no strip.
 pybind11_add_module(kinsph_python MODULE NO_EXTRAS
-  src/module.cpp src/errors.cpp src/flows.cpp src/options.cpp src/run_result.cpp src/solvers.cpp src/ensemble.cpp src/extrapolation.cpp)
+  src/module.cpp src/errors.cpp src/flows.cpp src/options.cpp src/run_result.cpp src/solvers.cpp src/ensemble.cpp src/extrapolation.cpp
+  src/accuracy.cpp)
 # The module is imported as `kinsph`; in the build tree it sits alone in build/python, so
 # PYTHONPATH=build/python is all an import needs.
 set_target_properties(kinsph_python PROPERTIES OUTPUT_NAME kinsph

@@ -17,6 +17,7 @@ void bind_options(py::module_& m);
 void bind_solvers(py::module_& m);
 void bind_ensemble(py::module_& m);
 void bind_extrapolation(py::module_& m);
+void bind_accuracy(py::module_& m);
 
 /// A 3×3 array-like as κ; InvalidArgument(parameter) naming the shape unless it is 3×3 and real.
 Eigen::Matrix3d to_matrix3(const py::handle& value, const char* parameter);

@@ -47,6 +47,7 @@ PYBIND11_MODULE(kinsph, m) {
   bind_solvers(m);
   bind_ensemble(m);
   bind_extrapolation(m);
+  bind_accuracy(m);  // after the solvers: Resolution.solver returns their classes
   m.def("set_threads", &set_threads, py::arg("n"),
         "Set the number of OpenMP threads of later runs started from this Python thread (results do\n"
         "not depend on it: every reduction runs in a fixed order). Raises InvalidArgument for n < 1.");

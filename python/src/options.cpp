@@ -36,7 +36,7 @@ void bind_sph_options(py::module_& m) {
                     long long step_multiple, double tol, long long seed, const std::string& init, const std::string& mean_field,
                     const std::string& pilot, double source_cap) {
           // No `accuracy` keyword: the preset that chooses N, H and the step for a target error
-          // is kinsph::choose_resolution (the CLI's --accuracy), which Python does not bind.
+          // is kinsph.choose_resolution (python/src/accuracy.cpp), which returns these options.
           SphOptions o;
           o.N = to_count(N, "N");
           o.H = H;
