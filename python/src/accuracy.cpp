@@ -25,7 +25,7 @@ Method parse_method(const std::string& name) {
   if (name == "sph") return Method::sph;
   if (name == "spectral") return Method::spectral;
   if (name == "bd") return Method::bd;
-  throw_invalid("method", name, "sph | spectral | bd");
+  throw_invalid("method", name, "one of sph, spectral, bd");
 }
 
 const char* method_name(Method m) {
@@ -42,9 +42,13 @@ BoundResolution choose(const std::string& method, double accuracy, double U, con
   const Method m = parse_method(method);
   SphPresetForm form = SphPresetForm::automatic;
   if (!pair.is_none()) {
-    if (!py::isinstance<py::bool_>(pair)) throw_invalid("pair", py::str(pair).cast<std::string>(), "None, True or False");
-    if (m != Method::sph) throw_invalid("pair", pair.cast<bool>() ? "True" : "False", "None unless method is \"sph\"");
-    form = pair.cast<bool>() ? SphPresetForm::pair : SphPresetForm::single;
+    // A Python or NumPy bool; not any object with a truth value (pair=1 is likely a slip).
+    const std::string type = py::str(py::type::of(pair).attr("__name__"));
+    if (!py::isinstance<py::bool_>(pair) && type != "bool_")
+      throw_invalid("pair", py::str(pair).cast<std::string>(), "None, True or False");
+    const bool as_pair = pair.cast<bool>();
+    if (m != Method::sph) throw_invalid("pair", as_pair ? "True" : "False", "None unless method is \"sph\"");
+    form = as_pair ? SphPresetForm::pair : SphPresetForm::single;
   }
   if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
     throw_invalid("progress", py::str(progress).cast<std::string>(), "None or a callable taking one str");
@@ -55,10 +59,17 @@ BoundResolution choose(const std::string& method, double accuracy, double U, con
     tell = [callable = progress.ptr()](const std::string& line) {
       py::gil_scoped_acquire gil;  // the pilot runs with the GIL released
       py::handle{callable}(line);
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C between pilot runs
     };
   BoundResolution b{DoiModel{U, flow}, {}};
-  py::gil_scoped_release release;
-  b.resolution = choose_resolution(m, b.model, t_end, accuracy, tell, form);
+  try {
+    py::gil_scoped_release release;
+    b.resolution = choose_resolution(m, b.model, t_end, accuracy, tell, form);
+  } catch (const InvalidArgument& e) {
+    // The library names the target target_rms_error; here it is the keyword accuracy.
+    if (e.parameter() != "target_rms_error") throw;
+    throw_invalid("accuracy", e.value(), e.allowed());
+  }
   return b;
 }
 
@@ -72,7 +83,7 @@ py::object options_of(const Resolution& r) {
 }
 
 // The bound solver of the method (kinsph.SPH, SPHPair, Spectral or BD), as make_solver builds it.
-py::object solver_of(const BoundResolution& b) {
+py::object solver_of(const BoundResolution& b, bool quiet) {
   const Resolution& r = b.resolution;
   switch (r.method) {
     case Method::bd: return py::cast(new BoundSolver<BrownianSolver>(b.model, r.bd), py::return_value_policy::take_ownership);
@@ -81,11 +92,11 @@ py::object solver_of(const BoundResolution& b) {
     case Method::sph:
       if (r.sph_pair) {
         auto* s = new BoundSolver<ExtrapolatedSphSolver>(b.model, r.sph);
-        s->solver.set_on_warning({});
+        s->solver.set_on_warning(warning_sink(quiet));
         return py::cast(s, py::return_value_policy::take_ownership);
       } else {
         auto* s = new BoundSolver<SphSolver>(b.model, r.sph);
-        s->solver.on_warning = {};
+        s->solver.on_warning = warning_sink(quiet);
         return py::cast(s, py::return_value_policy::take_ownership);
       }
   }
@@ -108,9 +119,9 @@ void bind_accuracy(py::module_& m) {
                              "The error model's prediction, at most the target over the method's safety factor.")
       .def_property_readonly("description", [](const BoundResolution& b) { return b.resolution.description; },
                              "The choice in one line, as `kinsph run --accuracy` prints it.")
-      .def("solver", &solver_of,
+      .def("solver", &solver_of, py::kw_only(), py::arg("quiet") = false,
            "A new solver of the choice at t = 0: kinsph.SPH, SPHPair, Spectral or BD, with the model it was\n"
-           "chosen for (SPH's driver warnings not shown).")
+           "chosen for. SPH's driver warnings come as RuntimeWarning unless quiet, as with kinsph.SPH.")
       .def("__repr__", [](const BoundResolution& b) { return "<kinsph.Resolution " + b.resolution.description + ">"; });
   m.def("choose_resolution", &choose, py::arg("method"), py::arg("accuracy"), py::kw_only(), py::arg("U") = 7.5,
         py::arg("flow") = Flow::elongation(2.0), py::arg("t_end") = 10.0, py::arg("pair") = py::none(),
@@ -119,9 +130,10 @@ void bind_accuracy(py::module_& m) {
         "||<uu> - <uu>_exact||_F is at most accuracy from an isotropic start, from the measured error models\n"
         "of docs/accuracy.md (`kinsph run --accuracy`): BD N and dt from a short pilot; spectral L; SPH one\n"
         "run (RKC2, Bingham-pilot widths) from 3e-3 up, an (N, 2N) pair below, down to 1e-3, from a pilot on\n"
-        "this flow. pair=True or False asks SPH for one form. progress, a callable, hears each pilot run as it\n"
-        "ends (one str). The GIL is released meanwhile. Returns a Resolution; .solver() builds its solver.\n"
-        "Raises InvalidArgument naming the bad argument (an accuracy or t_end outside a method's model).");
+        "this flow. pair=True or False asks SPH for one form. progress, a callable, hears each run of the SPH\n"
+        "and spectral pilots as it ends (one str; BD's pilot is one short run and reports none). The GIL is\n"
+        "released meanwhile. Returns a Resolution; .solver() builds its solver. Raises InvalidArgument naming\n"
+        "the bad argument (method, accuracy or t_end outside a method's model, pair, progress).");
 }
 
 }  // namespace kinsph::python

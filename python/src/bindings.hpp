@@ -5,7 +5,9 @@
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Dense>
+#include <functional>
 #include <span>
+#include <string>
 
 namespace kinsph::python {
 
@@ -18,6 +20,10 @@ void bind_solvers(py::module_& m);
 void bind_ensemble(py::module_& m);
 void bind_extrapolation(py::module_& m);
 void bind_accuracy(py::module_& m);
+
+/// An SPH run's warnings as Python RuntimeWarnings, or none with quiet (kinsph.SPH, SPHPair,
+/// Resolution.solver).
+std::function<void(const std::string&)> warning_sink(bool quiet);
 
 /// A 3×3 array-like as κ; InvalidArgument(parameter) naming the shape unless it is 3×3 and real.
 Eigen::Matrix3d to_matrix3(const py::handle& value, const char* parameter);

@@ -137,14 +137,6 @@ py::array particle_view(py::object self, Field field) {
   return a;
 }
 
-/// An SPH run's warnings as Python RuntimeWarnings, or none with quiet.
-std::function<void(const std::string&)> warning_sink(bool quiet) {
-  if (quiet) return {};
-  return [](const std::string& message) {
-    py::gil_scoped_acquire gil;  // warnings come from inside advance_to
-    if (PyErr_WarnEx(PyExc_RuntimeWarning, message.c_str(), 1) < 0) throw py::error_already_set();
-  };
-}
 
 void bind_sph(py::module_& m) {
   using B = BoundSolver<SphSolver>;
@@ -233,6 +225,14 @@ void bind_bd(py::module_& m) {
 }
 
 }  // namespace
+
+std::function<void(const std::string&)> warning_sink(bool quiet) {
+  if (quiet) return {};
+  return [](const std::string& message) {
+    py::gil_scoped_acquire gil;  // warnings come from inside advance_to
+    if (PyErr_WarnEx(PyExc_RuntimeWarning, message.c_str(), 1) < 0) throw py::error_already_set();
+  };
+}
 
 void bind_solvers(py::module_& m) {
   bind_run_result(m);
