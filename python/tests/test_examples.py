@@ -27,3 +27,12 @@ def test_ensemble_prints_one_row_per_point():
     # Shear stress rises with the rate (the viscous part alone is (1/2)<uuuu>:E > 0 and grows with Pe).
     sxy = [float(r[1]) for r in rows]
     assert sxy[0] < sxy[1] < sxy[2]
+
+
+def test_accuracy_race_meets_its_target_with_each_method():
+    out = run("accuracy_race.py", "--small")
+    rows = {r[0]: r for r in (line.split() for line in out.splitlines()[2:])}
+    assert sorted(rows) == ["bd", "spectral", "sph"]
+    for method, r in rows.items():
+        predicted, measured = float(r[1]), float(r[2])
+        assert 0 < predicted < 1e-2 and measured <= 1e-2, method
