@@ -125,7 +125,7 @@ std::string apply_accuracy_preset(Options& o, const std::string& method, const D
                                                                 : SphPresetForm::single;
   Resolution r;
   try {
-    const Method m = method == "bd" ? Method::bd : method == "sph" ? Method::sph : Method::spectral;
+    const Method m = method_names.parse(method);
     // A pilot takes seconds on strong flows: on a terminal each of its runs is shown as it ends.
     PilotProgress progress;
     if (!o.flag("quiet") && isatty(STDERR_FILENO))

@@ -21,25 +21,9 @@ struct BoundResolution {
   Resolution resolution;
 };
 
-Method parse_method(const std::string& name) {
-  if (name == "sph") return Method::sph;
-  if (name == "spectral") return Method::spectral;
-  if (name == "bd") return Method::bd;
-  throw_invalid("method", name, "one of sph, spectral, bd");
-}
-
-const char* method_name(Method m) {
-  switch (m) {
-    case Method::sph: return "sph";
-    case Method::spectral: return "spectral";
-    case Method::bd: return "bd";
-  }
-  return "?";
-}
-
 BoundResolution choose(const std::string& method, double accuracy, double U, const Flow& flow, double t_end,
                        const py::object& pair, const py::object& progress) {
-  const Method m = parse_method(method);
+  const Method m = method_names.parse(method);
   SphPresetForm form = SphPresetForm::automatic;
   if (!pair.is_none()) {
     // A Python or NumPy bool; not any object with a truth value (pair=1 is likely a slip).
@@ -108,7 +92,7 @@ py::object solver_of(const BoundResolution& b, bool quiet) {
 void bind_accuracy(py::module_& m) {
   py::class_<BoundResolution>(m, "Resolution",
                               "A method's resolution for a target RMS <uu> error (kinsph.choose_resolution).")
-      .def_property_readonly("method", [](const BoundResolution& b) { return method_name(b.resolution.method); },
+      .def_property_readonly("method", [](const BoundResolution& b) { return method_names.name(b.resolution.method); },
                              "sph, spectral or bd.")
       .def_property_readonly("options", [](const BoundResolution& b) { return options_of(b.resolution); },
                              "The method's options (SphOptions, SpectralOptions or BrownianOptions); with pair, the\n"

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "kinsph/core/name_table.hpp"
 #include "kinsph/solvers/accuracy/pilot_progress.hpp"
 #include "kinsph/solvers/accuracy/sph_resolution.hpp"
 #include "kinsph/solvers/bd/brownian_solver.hpp"
@@ -17,6 +18,8 @@
 namespace kinsph {
 
 enum class Method { sph, spectral, bd };
+inline constexpr NameTable<Method, 3> method_names{
+    "method", {{{Method::sph, "sph"}, {Method::spectral, "spectral"}, {Method::bd, "bd"}}}};
 
 struct Resolution {
   Method method = Method::bd;
